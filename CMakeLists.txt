@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because Debian's VTK package references MPI::MPI_C (docs/headless-rendering.md).
+project(Spinscape VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPINSCAPE_CORE_ONLY "Build and test only core/ (needs Eigen, nlohmann-json, muparser)" OFF)
+option(SPINSCAPE_WERROR "Treat compiler warnings as errors" OFF)
+option(SPINSCAPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SPINSCAPE_BUILD_TESTS "Build the test suite" ON)
+option(SPINSCAPE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+add_library(spinscape_warnings INTERFACE)
+# Aggregates such as Variable are brace-initialised with their leading fields only, by design.
+target_compile_options(spinscape_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+if(SPINSCAPE_WERROR)
+  target_compile_options(spinscape_warnings INTERFACE -Werror)
+endif()
+if(SPINSCAPE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(SPINSCAPE_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
+
+add_subdirectory(core)
+if(NOT SPINSCAPE_CORE_ONLY)
+  add_subdirectory(render)
+  add_subdirectory(widgets)
+  add_subdirectory(app)
+endif()
+
+if(SPINSCAPE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,103 @@
+#pragma once
+// The physics and data of one aircraft, independent of the equation-of-motion
+// formulation (architecture: "AircraftModel is a composition"). All SI units, radians.
+// The formulations (body 12-state, wind 8-state, 6th/5th order) turn this into a
+// DynamicalSystem; this header is the contract between the aerodynamic-data code and them.
+
+#include <memory>
+#include <string>
+
+#include "spinscape/core/DynamicalSystem.h"
+
+namespace spinscape::core {
+
+struct MassProperties {
+    double mass_kg = 0.0;
+    double Ix_kgm2 = 0.0, Iy_kgm2 = 0.0, Iz_kgm2 = 0.0, Ixz_kgm2 = 0.0;
+    /// Engine rotor angular momentum along body x (Warley eq. B-4..B-6 gyroscopic terms).
+    double engine_momentum_kgm2ps = 0.0;
+};
+
+struct ReferenceGeometry {
+    double S_m2 = 0.0;    ///< wing reference area
+    double b_m = 0.0;     ///< span
+    double cbar_m = 0.0;  ///< mean aerodynamic chord
+};
+
+/// Control settings. Surfaces in radians with the seeds' sign conventions.
+struct Controls {
+    double delta_e_rad = 0.0;
+    double delta_a_rad = 0.0;
+    double delta_r_rad = 0.0;
+    double thrust_N = 0.0;          ///< total engine thrust
+    double tv_pitch_rad = 0.0;      ///< thrust-vector deflection in pitch (Warley eqs 1-7)
+    double tv_yaw_rad = 0.0;        ///< thrust-vector deflection in yaw
+    double tip_thrust_N = 0.0;      ///< auxiliary wing-tip thrusters (Warley eq. 7), signed
+};
+
+/// The motion variables aerodynamics depends on.
+struct AeroState {
+    double alpha_rad = 0.0, beta_rad = 0.0;
+    double p_radps = 0.0, q_radps = 0.0, r_radps = 0.0;  ///< body rates
+    double V_mps = 0.0;
+    double alpha_dot_radps = 0.0;
+    double h_m = 0.0;
+};
+
+/// Nondimensional body-axis force and moment coefficients (x forward, y right, z down).
+struct AeroCoefficients {
+    double Cx = 0.0, Cy = 0.0, Cz = 0.0;  ///< forces / (qbar S)
+    double Cl = 0.0, Cm = 0.0, Cn = 0.0;  ///< moments / (qbar S b), (qbar S cbar), (qbar S b)
+};
+
+/// Coefficients as a function of the aerodynamic state and the controls.
+/// Must be const-thread-safe and smooth enough for continuation when built smooth.
+class AerodynamicModel {
+public:
+    virtual ~AerodynamicModel() = default;
+    virtual AeroCoefficients coefficients(const AeroState& s, const Controls& u,
+                                          const ReferenceGeometry& g) const = 0;
+    /// Whether s lies outside any table (values are then clamped at the edge).
+    virtual EvaluationFlags flags(const AeroState& s, const Controls& u) const = 0;
+};
+
+class Atmosphere {
+public:
+    virtual ~Atmosphere() = default;
+    virtual double density_kgpm3(double h_m) const = 0;
+};
+
+/// Body-axis forces (N) and moments about the c.g. (N m) from the engines.
+struct BodyForcesMoments {
+    double X = 0.0, Y = 0.0, Z = 0.0;
+    double L = 0.0, M = 0.0, N = 0.0;
+};
+
+class PropulsionModel {
+public:
+    virtual ~PropulsionModel() = default;
+    virtual BodyForcesMoments forcesAndMoments(const AeroState& s, const Controls& u) const = 0;
+};
+
+/// Everything about one aircraft that a formulation needs.
+struct AircraftData {
+    std::string name;
+    std::string source;               ///< attribution of the data
+    bool imperial_display = false;    ///< show lengths in ft, speeds in ft/s
+    MassProperties mass;
+    ReferenceGeometry geometry;
+    double g_mps2 = 9.80665;
+    std::shared_ptr<const AerodynamicModel> aerodynamics;
+    std::shared_ptr<const Atmosphere> atmosphere;
+    std::shared_ptr<const PropulsionModel> propulsion;
+    // Control limits (rad) for trims and schedules.
+    double delta_e_min_rad = -kPi, delta_e_max_rad = kPi;
+    double delta_a_min_rad = -kPi, delta_a_max_rad = kPi;
+    double delta_r_min_rad = -kPi, delta_r_max_rad = kPi;
+    // Reference flight condition the model file proposes (defaults of the parameters).
+    double default_V_mps = 100.0;
+    double default_h_m = 0.0;
+    double default_thrust_N = 0.0;
+};
+
+}  // namespace spinscape::core

@@ -12,12 +12,30 @@ function(spinscape_add_test_program name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# core: tests/core/*.cpp, plus one program per area folder (tests/core/<area>/*.cpp).
 spinscape_add_test_program(spinscape_core_tests core spinscape::core)
+file(GLOB core_areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/core
+     CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*)
+foreach(area ${core_areas})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/core/${area})
+    file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/${area}/*.cpp)
+    if(area_sources)
+      add_executable(spinscape_core_${area}_tests ${area_sources})
+      target_link_libraries(spinscape_core_${area}_tests PRIVATE spinscape::core
+        GTest::gtest GTest::gtest_main spinscape_warnings)
+      target_compile_definitions(spinscape_core_${area}_tests PRIVATE
+        SPINSCAPE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}" SPINSCAPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+      gtest_discover_tests(spinscape_core_${area}_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+    endif()
+  endif()
+endforeach()
 
 if(NOT SPINSCAPE_CORE_ONLY)
-  add_subdirectory(render)
-  add_subdirectory(cli)
-  add_subdirectory(gui)
+  foreach(layer render cli gui)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+      add_subdirectory(${layer})
+    endif()
+  endforeach()
 endif()
 
 if(SPINSCAPE_BUILD_BENCHMARKS)

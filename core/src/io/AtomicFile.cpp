@@ -14,7 +14,10 @@ namespace {
 fs::path temporaryBeside(const fs::path& path) {
     static thread_local std::mt19937_64 rng{std::random_device{}()};
     const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
-    return folder / ("." + path.filename().string() + ".tmp-" + std::to_string(rng() % 1000000007));
+    // Built with append() rather than operator+ chains: GCC 12 -O3 warns falsely (-Wrestrict).
+    std::string name = ".";
+    name.append(path.filename().string()).append(".tmp-").append(std::to_string(rng() % 1000000007));
+    return folder / name;
 }
 }  // namespace
 

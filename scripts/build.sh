@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Configures and builds Spinscape into build/ (or $SPINSCAPE_BUILD_DIR).
+# Usage: scripts/build.sh [--core-only] [--sanitize] [--werror] [--type Release|Debug|RelWithDebInfo]
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${SPINSCAPE_BUILD_DIR:-$here/build}"
+type=Release
+flags=()
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --core-only) flags+=(-DSPINSCAPE_CORE_ONLY=ON); build_dir="${build_dir}-core" ;;
+    --sanitize) flags+=(-DSPINSCAPE_SANITIZE=ON); type=RelWithDebInfo; build_dir="${build_dir}-asan" ;;
+    --werror) flags+=(-DSPINSCAPE_WERROR=ON) ;;
+    --type) type="$2"; shift ;;
+    *) echo "build.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+generator=()
+command -v ninja >/dev/null && generator=(-G Ninja)
+cmake -S "$here" -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE="$type" "${flags[@]}"
+cmake --build "$build_dir" -j "$(nproc)"
+echo "$build_dir" > "$here/.last-build-dir"

@@ -4,6 +4,7 @@
 // The formulations (body 12-state, wind 8-state, 6th/5th order) turn this into a
 // DynamicalSystem; this header is the contract between the aerodynamic-data code and them.
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 
@@ -42,12 +43,29 @@ struct AeroState {
     double V_mps = 0.0;
     double alpha_dot_radps = 0.0;
     double h_m = 0.0;
+    /// Rotary-balance switch state (BACTM app. B, D.1 IROTGP). It is an input, not hidden
+    /// memory, so that f stays a pure function; a simulation toggles it with
+    /// updateRotarySwitch() (aircraft/RotaryBalance.h). Ignored by models without RB data.
+    bool rotary_on = false;
 };
 
 /// Nondimensional body-axis force and moment coefficients (x forward, y right, z down).
 struct AeroCoefficients {
     double Cx = 0.0, Cy = 0.0, Cz = 0.0;  ///< forces / (qbar S)
     double Cl = 0.0, Cm = 0.0, Cn = 0.0;  ///< moments / (qbar S b), (qbar S cbar), (qbar S b)
+};
+
+/// The variables an AeroCoefficientGradient differentiates with respect to (internal units:
+/// rad, rad/s, m/s). Column index into AeroCoefficientGradient::d.
+enum AeroVariable : int {
+    kAeroAlpha = 0, kAeroBeta, kAeroP, kAeroQ, kAeroR, kAeroV, kAeroAlphaDot,
+    kAeroDeltaE, kAeroDeltaA, kAeroDeltaR, kAeroVariableCount
+};
+
+/// Partial derivatives of (Cx, Cy, Cz, Cl, Cm, Cn) (rows 0..5) with respect to the
+/// AeroVariable columns: d(0, kAeroBeta) = dCx/dbeta [1/rad], d(3, kAeroP) = dCl/dp [s/rad].
+struct AeroCoefficientGradient {
+    Eigen::Matrix<double, 6, kAeroVariableCount> d = Eigen::Matrix<double, 6, kAeroVariableCount>::Zero();
 };
 
 /// Coefficients as a function of the aerodynamic state and the controls.
@@ -59,12 +77,23 @@ public:
                                           const ReferenceGeometry& g) const = 0;
     /// Whether s lies outside any table (values are then clamped at the edge).
     virtual EvaluationFlags flags(const AeroState& s, const Controls& u) const = 0;
+    /// Coefficients and their partial derivatives (for analytic Jacobians). The default
+    /// uses central differences of coefficients(); table models override it analytically.
+    virtual AeroCoefficients coefficientsWithGradient(const AeroState& s, const Controls& u,
+                                                      const ReferenceGeometry& g,
+                                                      AeroCoefficientGradient& grad) const;
+    /// True when coefficientsWithGradient is analytic rather than differenced.
+    virtual bool hasExactGradient() const { return false; }
 };
 
 class Atmosphere {
 public:
     virtual ~Atmosphere() = default;
     virtual double density_kgpm3(double h_m) const = 0;
+    /// d rho / d h in kg/m^4 (default: central differences of density_kgpm3).
+    virtual double densityGradient_kgpm4(double h_m) const;
+    /// Whether h lies outside the model's validity (the density is then clamped).
+    virtual EvaluationFlags flags(double /*h_m*/) const { return {}; }
 };
 
 /// Body-axis forces (N) and moments about the c.g. (N m) from the engines.

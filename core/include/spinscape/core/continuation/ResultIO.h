@@ -1,0 +1,46 @@
+#pragma once
+// CSV and JSON forms of continuation results. CSV: one row per point, every parameter and
+// state in display units under `name[unit]` headers, then `stability`, `n_unstable_real`,
+// `n_unstable_complex`. JSON: branches, curves and special points with every field and the
+// options used, so a run can be reproduced. Files are written atomically.
+
+#include <filesystem>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+#include "spinscape/core/DynamicalSystem.h"
+#include "spinscape/core/continuation/Branch.h"
+#include "spinscape/core/continuation/Curve.h"
+
+namespace spinscape::core::continuation {
+
+/// CSV text of one or more branches. Columns: `branch` (index), `point`, every parameter,
+/// every state (display units), `stability`, `n_unstable_real`, `n_unstable_complex`,
+/// `special` (label of a special point located at that row's position, else empty).
+std::string branchesCsv(const DynamicalSystem& system, const std::vector<Branch>& branches);
+/// CSV of a curve: `point`, every parameter, every state, `frequency[rad/s]`, `kappa`,
+/// `lyapunov`, `fold_coefficient`, `stability`, `n_unstable_real`, `n_unstable_complex`.
+std::string curveCsv(const DynamicalSystem& system, const Curve& curve);
+void writeBranchesCsv(const std::filesystem::path& path, const DynamicalSystem& system,
+                      const std::vector<Branch>& branches);
+void writeCurveCsv(const std::filesystem::path& path, const DynamicalSystem& system,
+                   const Curve& curve);
+
+/// JSON forms. Values in internal units and also, where named `*_display`, display units.
+nlohmann::json toJson(const ContinuationOptions& options);
+nlohmann::json toJson(const DynamicalSystem& system, const SpecialPoint& point);
+nlohmann::json toJson(const DynamicalSystem& system, const Branch& branch);
+nlohmann::json toJson(const DynamicalSystem& system, const Curve& curve);
+/// {"system":..., "branches":[...], "curves":[...], "special_points":[...all...]}.
+nlohmann::json resultsJson(const DynamicalSystem& system, const std::vector<Branch>& branches,
+                           const std::vector<Curve>& curves);
+void writeResultsJson(const std::filesystem::path& path, const DynamicalSystem& system,
+                      const std::vector<Branch>& branches, const std::vector<Curve>& curves);
+
+/// Inverses for reproduction and for starting a curve from a saved special point. Throw
+/// InputError naming `where` and the JSON path of the bad field.
+ContinuationOptions optionsFromJson(const nlohmann::json& j, const std::string& where);
+SpecialPoint specialPointFromJson(const nlohmann::json& j, const std::string& where);
+
+}  // namespace spinscape::core::continuation

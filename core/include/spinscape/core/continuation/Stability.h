@@ -1,0 +1,43 @@
+#pragma once
+// Local stability of an equilibrium from the eigenvalues of F = df/dx, with the seed's labels
+// (BACTM ch. VI-B: S = all stable, U = one real unstable eigenvalue, L = one unstable complex
+// pair; combinations list every U before every L, e.g. "UUL").
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <string>
+
+#include "spinscape/core/DynamicalSystem.h"
+
+namespace spinscape::core::continuation {
+
+struct Stability {
+    std::string label = "S";    ///< "S", "U", "L", "UUL", ...; "" when not computed
+    int n_unstable_real = 0;     ///< real eigenvalues with Re > 0
+    int n_unstable_complex = 0;  ///< complex pairs with Re > 0 (each pair counted once)
+};
+
+/// Relative size below which an imaginary part counts as zero (eigenvalue is real).
+inline constexpr double kRealEigenvalueTolerance = 1e-10;
+
+/// Classifies eigenvalues (any order; complex ones in conjugate pairs). An eigenvalue is
+/// unstable when Re > 0 exactly; real when |Im| <= kRealEigenvalueTolerance * (1 + |lambda|).
+Stability classifyStability(const Eigen::VectorXcd& eigenvalues);
+
+/// Eigenvalues (optionally eigenvectors) of a real n x n matrix with storage allocated once,
+/// so repeated calls at fixed n do not touch the heap (real Schur via Eigen::EigenSolver).
+class EigenvalueSolver {
+public:
+    explicit EigenvalueSolver(Eigen::Index n = 0);
+    /// Returns false if the QR iteration failed (eigenvalues are then NaN).
+    bool compute(const Matrix& F, bool with_eigenvectors);
+    const Eigen::VectorXcd& eigenvalues() const { return values_; }
+    /// Columns are eigenvectors; valid only after compute(F, true).
+    Eigen::MatrixXcd eigenvectors() const { return solver_.eigenvectors(); }
+
+private:
+    Eigen::EigenSolver<Matrix> solver_;
+    Eigen::VectorXcd values_;
+};
+
+}  // namespace spinscape::core::continuation

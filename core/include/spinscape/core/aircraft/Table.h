@@ -1,0 +1,73 @@
+#pragma once
+// A tabulated function of 1 to 3 variables with precomputed piecewise-polynomial cells
+// (BACTM ch. VI-B: "the spline coefficients only need to be evaluated once").
+//
+// Interpolation in the first two axes is linear, natural (bi)cubic spline or monotone
+// (Fritsch-Carlson) cubic Hermite; a third axis, if present, is always interpolated
+// linearly between 2-D slices (BACTM used linear interpolation for its 3-variable tables).
+// No extrapolation: arguments are clamped to the table edges, as Warley's and BACTM's
+// programs did, and the derivative with respect to a clamped argument is zero.
+
+#include <string>
+#include <vector>
+
+#include "spinscape/core/aircraft/Interpolation.h"
+
+namespace spinscape::core {
+
+/// One axis of a table: a variable name and strictly increasing nodes (internal units).
+struct TableAxis {
+    std::string variable;       ///< "alpha", "beta", "delta_e", "omega_hat", ...
+    std::vector<double> nodes;  ///< at least 2, strictly increasing
+};
+
+class Table {
+public:
+    /// values are ordered with the first axis slowest: value(i0, i1, i2) =
+    /// values[(i0 * n1 + i1) * n2 + i2]. Throws InputError (message without file context)
+    /// if an axis has fewer than 2 nodes or is not strictly increasing, if the value count
+    /// does not match the axes, or if a value is not finite.
+    Table(std::string name, std::vector<TableAxis> axes, std::vector<double> values,
+          Interpolation interpolation);
+
+    const std::string& name() const { return name_; }
+    int dimension() const { return static_cast<int>(axes_.size()); }
+    const TableAxis& axis(int k) const { return axes_[static_cast<size_t>(k)]; }
+    Interpolation interpolation() const { return interpolation_; }
+    /// The tabulated value at node indices (i0, i1, i2); unused indices are ignored.
+    double node(int i0, int i1 = 0, int i2 = 0) const;
+
+    /// Interpolated value at x[0..dimension()-1] (internal units), clamped to the edges.
+    double evaluate(const double* x) const;
+    /// Value and partial derivatives grad[k] = d value / d x[k] (0 where x[k] is clamped).
+    double evaluateWithGradient(const double* x, double* grad) const;
+    /// Index of the first axis whose argument lies outside the nodes, or -1.
+    int outsideAxis(const double* x) const;
+
+private:
+    struct AxisLookup {
+        double lo = 0.0, hi = 0.0, inv_step = 0.0;
+        bool uniform = false;
+    };
+    struct Cell {
+        int index;      ///< cell index along the axis (0 .. n-2)
+        double offset;  ///< x - node[index] after clamping
+        bool clamped;
+    };
+    Cell locate(int axis, double x) const;
+    void buildCells();
+    void buildSlice1D(const std::vector<double>& y, double* out) const;
+    void buildSlice2D(const std::vector<double>& f, double* out) const;
+    double evaluateSlice(int slice, const Cell* c, double* g) const;
+
+    std::string name_;
+    std::vector<TableAxis> axes_;
+    std::vector<AxisLookup> lookup_;
+    std::vector<double> values_;
+    Interpolation interpolation_;
+    int cell_stride_ = 0;   ///< doubles per cell: 4 (1-D) or 16 (2-D)
+    int slice_stride_ = 0;  ///< doubles per 2-D slice
+    std::vector<double> cells_;
+};
+
+}  // namespace spinscape::core

@@ -127,6 +127,12 @@ struct AircraftData {
     double default_V_mps = 100.0;
     double default_h_m = 0.0;
     double default_thrust_N = 0.0;
+    // Rotary-balance switch (BACTM app. B, D.1): RB data on above the first alpha, off below
+    // the second. Only meaningful when has_rotary_balance; see aircraft/RotaryBalance.h.
+    bool has_rotary_balance = false;
+    double rotary_on_above_alpha_rad = 55.0 / kDegPerRad;
+    double rotary_off_below_alpha_rad = 30.0 / kDegPerRad;
+    std::string model_file;           ///< the file it was loaded from (empty if built in code)
 };
 
 }  // namespace spinscape::core

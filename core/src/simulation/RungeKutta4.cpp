@@ -21,7 +21,9 @@ void RungeKutta4::reset(const OdeRhs& rhs, double t0, ConstVectorRef z0) {
     k3_.resize(n);
     k4_.resize(n);
     tmp_.resize(n);
+    f_end_.resize(n);
     (*rhs_)(t_, z_, f_);
+    f_end_ = f_;
     evaluations_ = 1;
     accepted_ = rejected_ = 0;
 }
@@ -53,6 +55,7 @@ StepStatus RungeKutta4::step(double t_stop) {
     z_.swap(tmp_);
     f_prev_.swap(f_);
     f_.swap(k2_);
+    f_end_ = f_;
     t_prev_ = t_;
     t_ = t_next;
     if (full) ++n_;
@@ -72,7 +75,7 @@ void RungeKutta4::interpolate(double t, VectorRef out) const {
     const double h10 = s * (1.0 - s) * (1.0 - s);
     const double h01 = s * s * (3.0 - 2.0 * s);
     const double h11 = s * s * (s - 1.0);
-    out = h00 * z_prev_ + (h10 * h) * f_prev_ + h01 * z_ + (h11 * h) * f_;
+    out = h00 * z_prev_ + (h10 * h) * f_prev_ + h01 * z_ + (h11 * h) * f_end_;
 }
 
 }  // namespace spinscape::core

@@ -93,6 +93,26 @@ public:
     }
 };
 
+/// x' = u, y' = 0: the control is visible directly in the state.
+class PureIntegrator : public DynamicalSystem {
+public:
+    PureIntegrator() {
+        states_ = {var("x", 1.0), var("y", 0.0)};
+        parameters_ = {var("u", 0.0), var("k", 0.0)};
+    }
+    std::string name() const override { return "integrator"; }
+    void evaluate(ConstVectorRef, ConstVectorRef p, VectorRef f) const override {
+        f[0] = p[0];
+        f[1] = p[1];
+    }
+    EvaluationFlags flags(ConstVectorRef x, ConstVectorRef) const override {
+        EvaluationFlags fl;
+        fl.outside_table = x[0] > 2.0;  // a stand-in table edge at x = 2
+        if (fl.outside_table) fl.detail = "x above its table";
+        return fl;
+    }
+};
+
 /// Autonomous rhs of a system at fixed parameters, for integrator-only tests.
 class FixedRhs : public OdeRhs {
 public:

@@ -47,6 +47,12 @@ public:
     /// Dense output z(t) for t in [tPrevious(), t()] (RK4: cubic Hermite, 3rd order;
     /// DP54: 4th-order continuous extension).
     virtual void interpolate(double t, VectorRef out) const = 0;
+    /// Re-evaluates F at the current point, after the right-hand side jumped there (a step
+    /// input); the dense output of the last step is unchanged.
+    void refreshDerivative() {
+        (*rhs_)(t_, z_, f_);
+        ++evaluations_;
+    }
 
     double t() const { return t_; }
     double tPrevious() const { return t_prev_; }

@@ -20,6 +20,7 @@ private:
     double t0_ = 0.0;
     long n_ = 0;  ///< full steps from t0_, so t does not drift by round-off
     Vector k2_, k3_, k4_, tmp_;
+    Vector f_end_;  ///< F at the step end as the step saw it (left limit at a breakpoint)
 };
 
 }  // namespace spinscape::core

@@ -1,0 +1,110 @@
+#pragma once
+// Body-axis forces and moments of an aircraft (aerodynamics + propulsion) and the rigid-body
+// rotational equations, written once as templates so that every formulation (body12, wind8,
+// wind6, wind5) evaluates them in double and in automatic differentiation alike.
+
+#include <array>
+#include <cmath>
+#include <type_traits>
+
+#include "spinscape/core/aircraft/AircraftData.h"
+#include "spinscape/core/models/AutoDiffSystem.h"
+
+namespace spinscape::core {
+
+/// What the loads depend on (internal units).
+template <class T>
+struct FlightInputs {
+    T alpha, beta, p, q, r, V, h;
+    T delta_e, delta_a, delta_r, thrust, tv_pitch, tv_yaw, tip_thrust;
+};
+
+/// Body-axis forces (N) and moments about the c.g. (N m), gravity excluded.
+template <class T>
+struct BodyLoads {
+    T X, Y, Z, L, M, N;
+};
+
+namespace detail {
+/// Propulsion forces and moments and, for each of (V, h, thrust, tv_pitch, tv_yaw,
+/// tip_thrust) marked in `needed`, their derivative (6 x 6, columns in that order).
+BodyForcesMoments propulsionAndJacobian(const AircraftData& a, const AeroState& s,
+                                        const Controls& u, const std::array<bool, 6>& needed,
+                                        Eigen::Matrix<double, 6, 6>& J);
+AeroState aeroState(double alpha, double beta, double p, double q, double r, double V, double h);
+}  // namespace detail
+
+/// Aerodynamic plus propulsive loads (Warley eqs B-18..B-23 with thrust; Jahnke sec. 2).
+/// alpha-dot is passed to the aerodynamics as zero: the F-111A and Jahnke data have no
+/// alpha-dot derivatives (a model that needs them must say so; ALFLEX handles its own).
+template <class T>
+BodyLoads<T> aircraftLoads(const AircraftData& a, const FlightInputs<T>& in) {
+    using ad::value;
+    const AeroState s = detail::aeroState(value(in.alpha), value(in.beta), value(in.p),
+                                          value(in.q), value(in.r), value(in.V), value(in.h));
+    const Controls u{value(in.delta_e), value(in.delta_a), value(in.delta_r), value(in.thrust),
+                     value(in.tv_pitch), value(in.tv_yaw), value(in.tip_thrust)};
+    // Columns of AeroCoefficientGradient (kAeroAlpha..kAeroDeltaR); alpha-dot is passed as 0.
+    const std::array<const T*, kAeroVariableCount> aero_in{
+        &in.alpha, &in.beta, &in.p, &in.q, &in.r, &in.V, nullptr,
+        &in.delta_e, &in.delta_a, &in.delta_r};
+    AeroCoefficients c;
+    Eigen::Matrix<double, kAeroVariableCount, 6> Jt;  // transposed, so each row is contiguous
+    if constexpr (std::is_same_v<T, double>) {
+        c = a.aerodynamics->coefficients(s, u, a.geometry);
+        Jt.setZero();
+    } else {
+        AeroCoefficientGradient grad;
+        c = a.aerodynamics->coefficientsWithGradient(s, u, a.geometry, grad);
+        Jt = grad.d.transpose();
+    }
+    const T Cx = ad::chain(c.Cx, Jt.col(0).data(), aero_in);
+    const T Cy = ad::chain(c.Cy, Jt.col(1).data(), aero_in);
+    const T Cz = ad::chain(c.Cz, Jt.col(2).data(), aero_in);
+    const T Cl = ad::chain(c.Cl, Jt.col(3).data(), aero_in);
+    const T Cm = ad::chain(c.Cm, Jt.col(4).data(), aero_in);
+    const T Cn = ad::chain(c.Cn, Jt.col(5).data(), aero_in);
+
+    const std::array<double, 2> rho_slope =
+        a.atmosphere ? std::array<double, 2>{a.atmosphere->density_kgpm3(s.h_m),
+                                             a.atmosphere->densityGradient_kgpm4(s.h_m)}
+                     : std::array<double, 2>{1.225, 0.0};
+    const std::array<const T*, 1> h_in{&in.h};
+    const T rho = ad::chain(rho_slope[0], &rho_slope[1], h_in);
+    const T qS = 0.5 * rho * in.V * in.V * a.geometry.S_m2;
+    BodyLoads<T> out{qS * Cx, qS * Cy, qS * Cz, qS * a.geometry.b_m * Cl,
+                     qS * a.geometry.cbar_m * Cm, qS * a.geometry.b_m * Cn};
+
+    const std::array<const T*, 6> prop_in{&in.V, &in.h, &in.thrust,
+                                          &in.tv_pitch, &in.tv_yaw, &in.tip_thrust};
+    std::array<bool, 6> needed{};
+    for (size_t k = 0; k < 6; ++k) needed[k] = ad::active(*prop_in[k]);
+    Eigen::Matrix<double, 6, 6> Jp;
+    const BodyForcesMoments fm = detail::propulsionAndJacobian(a, s, u, needed, Jp);
+    const Eigen::Matrix<double, 6, 6> Jpt = Jp.transpose();
+    out.X += ad::chain(fm.X, Jpt.col(0).data(), prop_in);
+    out.Y += ad::chain(fm.Y, Jpt.col(1).data(), prop_in);
+    out.Z += ad::chain(fm.Z, Jpt.col(2).data(), prop_in);
+    out.L += ad::chain(fm.L, Jpt.col(3).data(), prop_in);
+    out.M += ad::chain(fm.M, Jpt.col(4).data(), prop_in);
+    out.N += ad::chain(fm.N, Jpt.col(5).data(), prop_in);
+    return out;
+}
+
+/// Body angular accelerations with Ixz and the engine rotor momentum h_e along body x:
+/// Warley eqs B-4a..B-6a (B-6a's pdot substituted), which reduce to Jahnke eqs 2.1-2.3
+/// when Ixz = h_e = 0. Gyroscopic terms: -r h_e in pitch, +q h_e in yaw (omega x H).
+template <class T>
+void angularAccelerations(const MassProperties& m, const T& p, const T& q, const T& r,
+                          const T& L, const T& M, const T& N, T& pdot, T& qdot, T& rdot) {
+    const double he = m.engine_momentum_kgm2ps;
+    const double gamma = m.Ix_kgm2 * m.Iz_kgm2 - m.Ixz_kgm2 * m.Ixz_kgm2;
+    const T Lp = L + (m.Iy_kgm2 - m.Iz_kgm2) * q * r + m.Ixz_kgm2 * p * q;
+    const T Np = N + (m.Ix_kgm2 - m.Iy_kgm2) * p * q - m.Ixz_kgm2 * q * r + he * q;
+    pdot = (m.Iz_kgm2 * Lp + m.Ixz_kgm2 * Np) / gamma;
+    rdot = (m.Ixz_kgm2 * Lp + m.Ix_kgm2 * Np) / gamma;
+    qdot = (M + (m.Iz_kgm2 - m.Ix_kgm2) * p * r + m.Ixz_kgm2 * (r * r - p * p) - he * r) /
+           m.Iy_kgm2;
+}
+
+}  // namespace spinscape::core

@@ -1,0 +1,153 @@
+#include "spinscape/core/analysis/CatastropheMap.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <string>
+
+#include "spinscape/core/Error.h"
+#include "spinscape/core/continuation/SpecialPoint.h"
+
+namespace spinscape::core::analysis {
+
+void CountGridOptions::validate(const DynamicalSystem& system) const {
+    const auto fail = [](const std::string& what) { throw InputError("count grid: " + what); };
+    const Eigen::Index np = system.parameterCount();
+    if (parameter1 < 0 || parameter1 >= np || parameter2 < 0 || parameter2 >= np || parameter1 == parameter2)
+        fail("two different parameter indices are needed");
+    if (!(parameter1_min < parameter1_max) || !(parameter2_min < parameter2_max) ||
+        !std::isfinite(parameter1_min + parameter1_max + parameter2_min + parameter2_max))
+        fail("parameter ranges must be finite with min < max");
+    if (steps1 < 2 || steps2 < 2 || steps1 > 2001 || steps2 > 2001) fail("steps must be in [2, 2001]");
+    if (parameters.size() != np || !parameters.allFinite()) fail("base parameters: wrong size or not finite");
+}
+
+namespace {
+
+bool isStable(const DynamicalSystem& system, const Vector& x, const Vector& p, Matrix& J) {
+    system.jacobianState(x, p, J);
+    Eigen::EigenSolver<Matrix> es(J, false);
+    if (es.info() != Eigen::Success) return false;
+    return (es.eigenvalues().real().array() < 0.0).all();
+}
+
+}  // namespace
+
+CountGrid countEquilibriaGrid(const DynamicalSystem& system, const CountGridOptions& o,
+                              const std::function<bool(int, int)>& progress) {
+    o.validate(system);
+    CountGrid g;
+    g.parameter1 = o.parameter1;
+    g.parameter2 = o.parameter2;
+    for (int i = 0; i < o.steps1; ++i)
+        g.parameter1_values.push_back(o.parameter1_min + (o.parameter1_max - o.parameter1_min) * i / (o.steps1 - 1));
+    for (int j = 0; j < o.steps2; ++j)
+        g.parameter2_values.push_back(o.parameter2_min + (o.parameter2_max - o.parameter2_min) * j / (o.steps2 - 1));
+    g.counts = Eigen::MatrixXi::Constant(o.steps2, o.steps1, -1);
+    g.stable_counts = Eigen::MatrixXi::Constant(o.steps2, o.steps1, -1);
+    Matrix J(system.stateCount(), system.stateCount());
+    std::vector<Vector> previous;
+    for (int j = 0; j < o.steps2; ++j) {
+        for (int k = 0; k < o.steps1; ++k) {
+            const int i = (j % 2 == 0) ? k : o.steps1 - 1 - k;  // serpentine: neighbours in turn
+            Vector p = o.parameters;
+            p[o.parameter1] = g.parameter1_values[static_cast<std::size_t>(i)];
+            p[o.parameter2] = g.parameter2_values[static_cast<std::size_t>(j)];
+            DiscoveryOptions d = o.discovery;
+            if (o.warm_start) d.extra_starts.insert(d.extra_starts.begin(), previous.begin(), previous.end());
+            const DiscoveryResult r = findEquilibria(system, p, d);
+            g.newton_solves += r.newton_solves + r.deflated_solves;
+            g.counts(j, i) = static_cast<int>(r.equilibria.size());
+            int stable = 0;
+            for (const Vector& x : r.equilibria) stable += isStable(system, x, p, J) ? 1 : 0;
+            g.stable_counts(j, i) = stable;
+            previous = r.equilibria;
+        }
+        if (progress && !progress(j + 1, o.steps2)) break;
+    }
+    return g;
+}
+
+std::vector<MapRegion> labelRegions(const CountGrid& g) {
+    const int rows = static_cast<int>(g.counts.rows()), cols = static_cast<int>(g.counts.cols());
+    Eigen::MatrixXi label = Eigen::MatrixXi::Constant(rows, cols, -1);
+    std::vector<MapRegion> regions;
+    std::vector<std::pair<int, int>> stack;
+    for (int j0 = 0; j0 < rows; ++j0) {
+        for (int i0 = 0; i0 < cols; ++i0) {
+            if (label(j0, i0) >= 0 || g.counts(j0, i0) < 0) continue;
+            MapRegion region;
+            region.count = g.counts(j0, i0);
+            const int id = static_cast<int>(regions.size());
+            stack.assign(1, {j0, i0});
+            label(j0, i0) = id;
+            while (!stack.empty()) {
+                const auto [j, i] = stack.back();
+                stack.pop_back();
+                ++region.nodes;
+                region.parameter1_centroid += g.parameter1_values[static_cast<std::size_t>(i)];
+                region.parameter2_centroid += g.parameter2_values[static_cast<std::size_t>(j)];
+                const int nj[4] = {j - 1, j + 1, j, j}, ni[4] = {i, i, i - 1, i + 1};
+                for (int q = 0; q < 4; ++q) {
+                    if (nj[q] < 0 || nj[q] >= rows || ni[q] < 0 || ni[q] >= cols) continue;
+                    if (label(nj[q], ni[q]) >= 0 || g.counts(nj[q], ni[q]) != region.count) continue;
+                    label(nj[q], ni[q]) = id;
+                    stack.push_back({nj[q], ni[q]});
+                }
+            }
+            region.parameter1_centroid /= region.nodes;
+            region.parameter2_centroid /= region.nodes;
+            regions.push_back(region);
+        }
+    }
+    return regions;
+}
+
+namespace {
+
+/// Proper intersection of segments ab and cd in the plane.
+bool segmentsCross(double ax, double ay, double bx, double by, double cx, double cy, double dx,
+                   double dy) {
+    const auto orient = [](double px, double py, double qx, double qy, double rx, double ry) {
+        return (qx - px) * (ry - py) - (qy - py) * (rx - px);
+    };
+    const double o1 = orient(ax, ay, bx, by, cx, cy), o2 = orient(ax, ay, bx, by, dx, dy);
+    const double o3 = orient(cx, cy, dx, dy, ax, ay), o4 = orient(cx, cy, dx, dy, bx, by);
+    return (o1 * o2 <= 0.0) && (o3 * o4 <= 0.0);
+}
+
+}  // namespace
+
+void crossCheckCurves(CatastropheMap& map) {
+    const CountGrid& g = map.grid;
+    map.count_changes = 0;
+    map.count_changes_on_folds = 0;
+    const auto& x = g.parameter1_values;
+    const auto& y = g.parameter2_values;
+    auto crossedByFold = [&](double ax, double ay, double bx, double by) {
+        for (const SurfaceCurve& c : map.curves) {
+            if (c.type != continuation::SpecialPointType::LP) continue;
+            for (std::size_t k = 0; k + 1 < c.points.size(); ++k)
+                if (segmentsCross(ax, ay, bx, by, c.points[k].parameter1, c.points[k].parameter2,
+                                  c.points[k + 1].parameter1, c.points[k + 1].parameter2))
+                    return true;
+        }
+        return false;
+    };
+    for (Eigen::Index j = 0; j < g.counts.rows(); ++j) {
+        for (Eigen::Index i = 0; i < g.counts.cols(); ++i) {
+            const std::size_t ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
+            if (i + 1 < g.counts.cols() && g.counts(j, i) >= 0 && g.counts(j, i + 1) >= 0 &&
+                g.counts(j, i) != g.counts(j, i + 1)) {
+                ++map.count_changes;
+                if (crossedByFold(x[ui], y[uj], x[ui + 1], y[uj])) ++map.count_changes_on_folds;
+            }
+            if (j + 1 < g.counts.rows() && g.counts(j, i) >= 0 && g.counts(j + 1, i) >= 0 &&
+                g.counts(j, i) != g.counts(j + 1, i)) {
+                ++map.count_changes;
+                if (crossedByFold(x[ui], y[uj], x[ui], y[uj + 1])) ++map.count_changes_on_folds;
+            }
+        }
+    }
+}
+
+}  // namespace spinscape::core::analysis

@@ -1,0 +1,175 @@
+#include "spinscape/core/analysis/SurfaceBuilder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "spinscape/core/Error.h"
+#include "spinscape/core/continuation/CurveIterator.h"
+
+namespace spinscape::core::analysis {
+
+using continuation::Branch;
+using continuation::ContinuationProblem;
+using continuation::Curve;
+using continuation::CurveType;
+using continuation::SpecialPoint;
+using continuation::SpecialPointType;
+
+std::string_view toString(FoldCurveMethod method) {
+    switch (method) {
+        case FoldCurveMethod::Off: return "off";
+        case FoldCurveMethod::Located: return "located";
+        case FoldCurveMethod::TwoParameter: return "two-parameter";
+    }
+    return "?";
+}
+
+void SurfaceOptions::validate(const DynamicalSystem& system) const {
+    const auto fail = [](const std::string& what) { throw InputError("surface options: " + what); };
+    const Eigen::Index np = system.parameterCount(), n = system.stateCount();
+    if (parameter1 < 0 || parameter1 >= np || parameter2 < 0 || parameter2 >= np)
+        fail("parameter index out of range");
+    if (parameter1 == parameter2) fail("parameter 1 and parameter 2 must differ");
+    if (lifted_state < 0 || lifted_state >= n) fail("lifted state index out of range");
+    if (!(parameter1_min < parameter1_max) || !std::isfinite(parameter1_min) || !std::isfinite(parameter1_max))
+        fail("parameter 1 range must be finite with min < max");
+    if (!(parameter1_start >= parameter1_min && parameter1_start <= parameter1_max))
+        fail("parameter1_start outside the parameter 1 range");
+    if (parameter2_values.empty()) fail("no parameter 2 values (rows)");
+    for (double v : parameter2_values)
+        if (!std::isfinite(v)) fail("parameter 2 value is not finite");
+    if (parameters.size() != np || !parameters.allFinite()) fail("base parameters: wrong size or not finite");
+    for (const Vector& s : seeds)
+        if (s.size() != n || !s.allFinite()) fail("a seed state has the wrong size or is not finite");
+    if (seeds.empty() && !discover) fail("no seeds and discovery off: nothing to continue");
+    continuation.validate();
+}
+
+namespace {
+
+double displayFactor(const Variable& v) {
+    return (std::isfinite(v.display_per_internal) && v.display_per_internal > 0) ? v.display_per_internal : 1.0;
+}
+
+SurfaceCurvePoint toSurfacePoint(const continuation::CurvePoint& cp) {
+    return {cp.state, cp.parameters[0], cp.parameters[1]};
+}
+
+/// Whether a located point (p1, p2, x) lies near a computed curve: on a segment whose p2 range
+/// holds p2 (or p1 range holds p1), within `gate` scaled units.
+bool nearCurve(const SurfaceCurve& c, const SpecialPoint& sp, Eigen::Index i1, Eigen::Index i2,
+               const Vector& scale, double s1, double s2, double gate) {
+    const double p1 = sp.parameters[i1], p2 = sp.parameters[i2];
+    for (const auto& q : c.points) {
+        Vector d(scale.size() + 2);
+        d[0] = (q.parameter1 - p1) / s1;
+        d[1] = (q.parameter2 - p2) / s2;
+        d.tail(scale.size()) = (q.state - sp.state).cwiseQuotient(scale);
+        if (d.norm() <= gate) return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+std::vector<SurfaceCurve> twoParameterCurves(std::shared_ptr<const DynamicalSystem> system,
+                                             const EquilibriumSurface& surface,
+                                             const SurfaceOptions& o, bool hopf) {
+    const Vector scale = o.discovery.discovery.scale.size() ? o.discovery.discovery.scale : displayScale(*system);
+    const double s1 = 1.0 / displayFactor(system->parameters()[static_cast<std::size_t>(o.parameter1)]);
+    const double s2 = 1.0 / displayFactor(system->parameters()[static_cast<std::size_t>(o.parameter2)]);
+    const auto [p2_lo, p2_hi] = std::minmax_element(o.parameter2_values.begin(), o.parameter2_values.end());
+    std::vector<SurfaceCurve> curves;
+    for (const Branch& b : surface.branches) {
+        for (const SpecialPoint& sp : b.special_points) {
+            const bool wanted = sp.type == SpecialPointType::LP || (hopf && sp.type == SpecialPointType::HB);
+            if (!wanted || !sp.converged) continue;
+            bool known = false;
+            // A curve passing within 2 scaled units of this point already contains it.
+            for (const auto& c : curves)
+                if (c.type == sp.type && nearCurve(c, sp, o.parameter1, o.parameter2, scale, s1, s2, 2.0))
+                    known = true;
+            if (known) continue;
+            continuation::CurveProblem cp = continuation::curveProblemFrom(b, system, sp, o.parameter2);
+            cp.parameter_min = {o.parameter1_min, *p2_lo};
+            cp.parameter_max = {o.parameter1_max, *p2_hi};
+            if (*p2_lo == *p2_hi) continue;  // one row: no second parameter range
+            Curve curve = continuation::continueCurveBothDirections(cp, o.continuation);
+            if (curve.points.size() < 2) continue;
+            SurfaceCurve sc{sp.type, SurfaceCurveSource::TwoParameter, {}, curve.special_points};
+            for (const auto& pt : curve.points) sc.points.push_back(toSurfacePoint(pt));
+            curves.push_back(std::move(sc));
+        }
+    }
+    return curves;
+}
+
+EquilibriumSurface buildEquilibriumSurface(std::shared_ptr<const DynamicalSystem> system,
+                                           const SurfaceOptions& o, const SurfaceProgress& progress) {
+    if (!system) throw InputError("surface: no system");
+    o.validate(*system);
+    EquilibriumSurface s;
+    s.system_name = system->name();
+    s.parameter1 = o.parameter1;
+    s.parameter2 = o.parameter2;
+    s.lifted_state = o.lifted_state;
+    s.parameters = o.parameters;
+    s.parameter2_values = o.parameter2_values;
+    const Vector scale = o.discovery.discovery.scale.size() ? o.discovery.discovery.scale : displayScale(*system);
+    const double s1 = 1.0 / displayFactor(system->parameters()[static_cast<std::size_t>(o.parameter1)]);
+    EquilibriumSolver solver(*system, scale, o.discovery.discovery.newton);
+    std::vector<std::optional<Vector>> carried(o.seeds.begin(), o.seeds.end());
+    std::size_t rows_done = 0;
+    for (std::size_t r = 0; r < o.parameter2_values.size(); ++r) {
+        Vector p = o.parameters;
+        p[o.parameter2] = o.parameter2_values[r];
+        p[o.parameter1] = o.parameter1_start;
+        // Carry every seed to this row by Newton at the new parameter 2 (same sheet).
+        std::vector<Vector> starts;
+        for (auto& c : carried) {
+            if (!c) continue;
+            const NewtonResult nr = solver.solve(*c, p);
+            if (nr.converged) starts.push_back(*(c = nr.state));
+            else c.reset();
+        }
+        ContinuationProblem base;
+        base.system = system;
+        base.free_parameter = o.parameter1;
+        base.parameters = p;
+        base.parameter_min = o.parameter1_min;
+        base.parameter_max = o.parameter1_max;
+        if (!starts.empty()) base.start_state = starts.front();
+        BranchDiscoveryOptions d = o.discovery;
+        d.multistart = o.discover;
+        d.extra_start_states.assign(starts.size() > 1 ? starts.begin() + 1 : starts.end(), starts.end());
+        if (!starts.empty() || o.discover) {
+            BranchDiscoveryResult row = discoverBranches(base, o.continuation, d);
+            for (auto& db : row.branches) {
+                s.branches.push_back(std::move(db.branch));
+                s.branch_row.push_back(static_cast<int>(r));
+                s.branch_origin.push_back(db.origin);
+            }
+        }
+        rows_done = r + 1;
+        if (progress && !progress(rows_done, o.parameter2_values.size())) break;
+    }
+    s.parameter2_values.resize(rows_done);
+    assembleSurface(s, scale, s1);
+    if (o.fold_curves == FoldCurveMethod::TwoParameter) {
+        s.fold_curves = twoParameterCurves(system, s, o, o.hopf_curves);
+        for (SpecialPointType t : {SpecialPointType::LP, SpecialPointType::HB}) {
+            const bool have = std::any_of(s.fold_curves.begin(), s.fold_curves.end(),
+                                          [&](const SurfaceCurve& c) { return c.type == t; });
+            if (have || (t == SpecialPointType::HB && !o.hopf_curves)) continue;
+            for (auto& c : chainLocatedPoints(s, scale, s1))
+                if (c.type == t) s.fold_curves.push_back(std::move(c));
+        }
+    } else if (o.fold_curves == FoldCurveMethod::Located) {
+        for (auto& c : chainLocatedPoints(s, scale, s1))
+            if (c.type == SpecialPointType::LP || o.hopf_curves) s.fold_curves.push_back(std::move(c));
+    }
+    return s;
+}
+
+}  // namespace spinscape::core::analysis

@@ -113,6 +113,22 @@ public:
     }
 };
 
+/// Supercritical Hopf normal form above onset: a stable limit cycle r = 1 of period 2 pi
+/// and an unstable focus at the origin.
+class HopfCycle : public DynamicalSystem {
+public:
+    HopfCycle() {
+        states_ = {var("x", 0.1), var("y", 0.0)};
+        parameters_ = {var("mu", 1.0)};
+    }
+    std::string name() const override { return "hopf"; }
+    void evaluate(ConstVectorRef x, ConstVectorRef p, VectorRef f) const override {
+        const double r2 = x[0] * x[0] + x[1] * x[1];
+        f[0] = p[0] * x[0] - x[1] - x[0] * r2;
+        f[1] = x[0] + p[0] * x[1] - x[1] * r2;
+    }
+};
+
 /// Autonomous rhs of a system at fixed parameters, for integrator-only tests.
 class FixedRhs : public OdeRhs {
 public:

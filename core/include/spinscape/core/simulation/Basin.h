@@ -1,0 +1,87 @@
+#pragma once
+// Basins of attraction over a 2-D slice of initial states and/or parameters (Jahnke's "next
+// step"; the open question of the ALFLEX paper: which attractor a motion converges to).
+// A BasinJob is plain data that serialises to JSON, so a grid splits into chunks
+// (rectangular index sub-ranges) that run anywhere and merge back into one BasinResult.
+
+#include <atomic>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "spinscape/core/simulation/AttractorClassifier.h"
+#include "spinscape/core/simulation/Integrator.h"
+
+namespace spinscape::core {
+
+/// One axis of the slice: a state (initial value) or a parameter, nodes lo..hi inclusive.
+struct BasinAxis {
+    std::string name;
+    double lo = 0.0, hi = 1.0;  ///< display units
+    int count = 2;              ///< nodes, >= 1
+    double node(int i) const { return count == 1 ? lo : lo + (hi - lo) * i / (count - 1); }
+};
+
+struct BasinJob {
+    std::string model;        ///< registry name or file (resolved by the caller)
+    std::string formulation;
+    Vector x0;                ///< base initial state, internal units
+    Vector parameters;        ///< base parameters, internal units
+    BasinAxis x_axis, y_axis;
+    double duration = 30.0;   ///< per cell [s]
+    IntegratorOptions integrator;
+    double output_interval = 0.05;  ///< tail sampling for the recurrence test [s]
+    ClassifierOptions classifier;
+    /// The chunk: cells i in [i_begin, i_end) along x, j in [j_begin, j_end) along y.
+    int i_begin = 0, i_end = -1, j_begin = 0, j_end = -1;  ///< -1 = to the axis end
+
+    int iEnd() const { return i_end < 0 ? x_axis.count : i_end; }
+    int jEnd() const { return j_end < 0 ? y_axis.count : j_end; }
+    /// Splits the chunk into nx x ny sub-chunks covering it exactly.
+    std::vector<BasinJob> split(int nx, int ny) const;
+    /// Throws InputError naming the problem (unknown axis name, bad counts or ranges).
+    void validate(const DynamicalSystem& system) const;
+    /// Labels in a fixed order shared by all chunks: the equilibria, then the kinds.
+    std::vector<std::string> labels() const;
+};
+
+nlohmann::json toJson(const BasinJob& job, const DynamicalSystem& system);
+/// Reads a job written by toJson (display units resolved against system); errors name
+/// `file` and the JSON path.
+BasinJob basinJobFromJson(const nlohmann::json& j, const std::string& file,
+                          const DynamicalSystem& system);
+
+struct BasinCell {
+    int label = -1;          ///< index into BasinResult::labels, -1 = not computed
+    double t_end = 0.0;
+    double period = 0.0;
+    double distance = 0.0;
+};
+
+struct BasinResult {
+    BasinJob job;                     ///< the whole grid's job (chunk = full range after merge)
+    std::vector<std::string> labels;
+    std::vector<BasinCell> cells;     ///< x_axis.count * y_axis.count, index j * nx + i
+    bool cancelled = false;
+    double seconds = 0.0;             ///< wall time of the computation
+
+    const BasinCell& cell(int i, int j) const { return cells[j * job.x_axis.count + i]; }
+    /// Copies the computed cells of a chunk result in; InputError when grids differ.
+    void merge(const BasinResult& chunk);
+    size_t computedCount() const;
+};
+
+/// Runs every cell of the job's chunk on `threads` threads (0 = all cores). progress(done,
+/// total) is called from worker threads under a lock; cancel stops between cells.
+BasinResult runBasin(const DynamicalSystem& system, const BasinJob& job, int threads = 0,
+                     const std::function<void(size_t, size_t)>& progress = {},
+                     const std::atomic<bool>* cancel = nullptr);
+
+nlohmann::json toJson(const BasinResult& result, const DynamicalSystem& system);
+/// CSV: one row per cell: i, j, <x axis>[unit], <y axis>[unit], label, label_index, t_end[s],
+/// period[s], distance.
+void writeBasinCsv(const std::string& path, const BasinResult& result,
+                   const DynamicalSystem& system);
+
+}  // namespace spinscape::core

@@ -1,0 +1,157 @@
+#include "spinscape/core/simulation/Basin.h"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "spinscape/core/Error.h"
+#include "spinscape/core/simulation/ScenarioFile.h"
+
+namespace spinscape::core {
+namespace {
+constexpr AttractorKind kOtherKinds[] = {
+    AttractorKind::OtherEquilibrium, AttractorKind::LimitCycle, AttractorKind::Divergent,
+    AttractorKind::Departed, AttractorKind::NonFinite, AttractorKind::Unsettled};
+
+void setAxis(const DynamicalSystem& sys, const BasinAxis& axis, double display, Vector& x,
+             Vector& p) {
+    const double internal = display / displayScale(sys, axis.name);
+    if (auto i = sys.stateIndex(axis.name)) x[*i] = internal;
+    else p[*sys.parameterIndex(axis.name)] = internal;
+}
+}  // namespace
+
+std::vector<std::string> BasinJob::labels() const {
+    std::vector<std::string> out;
+    for (const auto& e : classifier.equilibria) out.push_back(e.label);
+    for (AttractorKind k : kOtherKinds) out.push_back(toString(k));
+    return out;
+}
+
+void BasinJob::validate(const DynamicalSystem& system) const {
+    for (const BasinAxis* a : {&x_axis, &y_axis}) {
+        if (!system.stateIndex(a->name) && !system.parameterIndex(a->name))
+            throw InputError("basin: axis '" + a->name + "' is not a state or parameter of " +
+                             system.name());
+        if (a->count < 1 || a->count > 100000)
+            throw InputError("basin: axis '" + a->name + "' needs 1..100000 nodes");
+        if (!(a->hi >= a->lo)) throw InputError("basin: axis '" + a->name + "' has hi < lo");
+    }
+    if (x_axis.name == y_axis.name) throw InputError("basin: the two axes are the same");
+    if (x0.size() != system.stateCount() || parameters.size() != system.parameterCount())
+        throw InputError("basin: base state/parameters do not match " + system.name());
+    if (!(duration > 0.0)) throw InputError("basin: duration must be > 0 s");
+    if (i_begin < 0 || iEnd() > x_axis.count || i_begin >= iEnd() || j_begin < 0 ||
+        jEnd() > y_axis.count || j_begin >= jEnd())
+        throw InputError("basin: chunk index range outside the grid");
+    integrator.validate("basin integrator");
+}
+
+std::vector<BasinJob> BasinJob::split(int nx, int ny) const {
+    std::vector<BasinJob> out;
+    const int ni = iEnd() - i_begin, nj = jEnd() - j_begin;
+    nx = std::clamp(nx, 1, ni);
+    ny = std::clamp(ny, 1, nj);
+    for (int b = 0; b < ny; ++b)
+        for (int a = 0; a < nx; ++a) {
+            BasinJob chunk = *this;
+            chunk.i_begin = i_begin + ni * a / nx;
+            chunk.i_end = i_begin + ni * (a + 1) / nx;
+            chunk.j_begin = j_begin + nj * b / ny;
+            chunk.j_end = j_begin + nj * (b + 1) / ny;
+            out.push_back(chunk);
+        }
+    return out;
+}
+
+size_t BasinResult::computedCount() const {
+    return static_cast<size_t>(
+        std::count_if(cells.begin(), cells.end(), [](const BasinCell& c) { return c.label >= 0; }));
+}
+
+void BasinResult::merge(const BasinResult& chunk) {
+    if (chunk.job.x_axis.count != job.x_axis.count || chunk.job.y_axis.count != job.y_axis.count ||
+        chunk.labels != labels || chunk.cells.size() != cells.size())
+        throw InputError("basin merge: the chunk belongs to a different grid");
+    for (size_t k = 0; k < cells.size(); ++k)
+        if (chunk.cells[k].label >= 0) cells[k] = chunk.cells[k];
+    cancelled = cancelled || chunk.cancelled;
+    seconds += chunk.seconds;
+}
+
+BasinResult runBasin(const DynamicalSystem& system, const BasinJob& job, int threads,
+                     const std::function<void(size_t, size_t)>& progress,
+                     const std::atomic<bool>* cancel) {
+    job.validate(system);
+    const auto start = std::chrono::steady_clock::now();
+    BasinResult result;
+    result.job = job;
+    result.labels = job.labels();
+    const int nx = job.x_axis.count;
+    result.cells.assign(static_cast<size_t>(nx) * job.y_axis.count, BasinCell{});
+    const int ni = job.iEnd() - job.i_begin, nj = job.jEnd() - job.j_begin;
+    const size_t total = static_cast<size_t>(ni) * nj;
+    std::atomic<size_t> next{0};
+    std::atomic<bool> stopped{false};
+    size_t done = 0;
+    std::mutex lock;
+    SimulationOptions sim;
+    sim.duration = job.duration;
+    sim.integrator = job.integrator;
+    sim.output_interval = job.output_interval;
+    sim.events.heading_change = 0.0;
+    sim.events.ground_contact = false;
+    sim.events.outside_table = false;
+    const int equilibria = static_cast<int>(job.classifier.equilibria.size());
+    std::exception_ptr failure;
+    auto worker = [&]() {
+      try {
+        for (size_t k; (k = next.fetch_add(1)) < total;) {
+            if (cancel && cancel->load()) {
+                stopped = true;
+                return;
+            }
+            const int i = job.i_begin + static_cast<int>(k % ni);
+            const int j = job.j_begin + static_cast<int>(k / ni);
+            Vector x = job.x0, p = job.parameters;
+            setAxis(system, job.x_axis, job.x_axis.node(i), x, p);
+            setAxis(system, job.y_axis, job.y_axis.node(j), x, p);
+            ControlledSystem rhs(system, p, {});
+            const SimulationResult run = Simulator(rhs, sim).run(x);
+            const Classification c = classifyRun(rhs, run, job.classifier);
+            BasinCell& cell = result.cells[static_cast<size_t>(j) * nx + i];
+            cell.label = c.kind == AttractorKind::KnownEquilibrium
+                             ? c.equilibrium
+                             : equilibria + static_cast<int>(std::find(std::begin(kOtherKinds),
+                                                                       std::end(kOtherKinds),
+                                                                       c.kind) -
+                                                             std::begin(kOtherKinds));
+            cell.t_end = run.t_end;
+            cell.period = c.period;
+            cell.distance = c.distance;
+            std::lock_guard<std::mutex> guard(lock);
+            ++done;
+            if (progress) progress(done, total);
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> guard(lock);
+        if (!failure) failure = std::current_exception();
+        stopped = true;
+        next = total;
+      }
+    };
+    if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    threads = std::min<int>(threads, static_cast<int>(total));
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
+    result.cancelled = stopped.load();
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace spinscape::core

@@ -1,0 +1,174 @@
+// Serialisation of basin jobs and results (display units, named states and parameters), so a
+// chunk is a self-contained file that any machine with the model can run.
+#include <ostream>
+
+#include "spinscape/core/Error.h"
+#include "spinscape/core/io/AtomicFile.h"
+#include "spinscape/core/simulation/Basin.h"
+#include "spinscape/core/simulation/JsonCursor.h"
+#include "spinscape/core/simulation/ScenarioFile.h"
+
+namespace spinscape::core {
+namespace {
+nlohmann::json named(const std::vector<Variable>& vars, const Vector& v) {
+    nlohmann::json j = nlohmann::json::object();
+    for (size_t i = 0; i < vars.size(); ++i) j[vars[i].name] = vars[i].toDisplay(v[i]);
+    return j;
+}
+Vector unnamed(const JsonCursor& c, const std::vector<Variable>& vars, const Vector& defaults) {
+    Vector v = defaults;
+    for (const auto& key : c.keys()) {
+        size_t i = 0;
+        while (i < vars.size() && vars[i].name != key) ++i;
+        if (i == vars.size()) c.child(key).fail("unknown name '" + key + "'");
+        v[static_cast<Eigen::Index>(i)] = vars[i].fromDisplay(c.child(key).number());
+    }
+    return v;
+}
+nlohmann::json axisJson(const BasinAxis& a) {
+    return {{"name", a.name}, {"lo", a.lo}, {"hi", a.hi}, {"count", a.count}};
+}
+BasinAxis axisFrom(const JsonCursor& c) {
+    c.allowOnly({"name", "lo", "hi", "count"});
+    BasinAxis a;
+    a.name = c.child("name").string();
+    a.lo = c.child("lo").number();
+    a.hi = c.child("hi").number();
+    a.count = static_cast<int>(c.child("count").number());
+    return a;
+}
+}  // namespace
+
+nlohmann::json toJson(const BasinJob& job, const DynamicalSystem& system) {
+    nlohmann::json eq = nlohmann::json::array();
+    for (const auto& e : job.classifier.equilibria)
+        eq.push_back({{"label", e.label}, {"state", named(system.states(), e.x)}});
+    const auto& c = job.classifier;
+    return {{"format", "spinscape-basin-job"},
+            {"version", 1},
+            {"model", job.model},
+            {"formulation", job.formulation},
+            {"state", named(system.states(), job.x0)},
+            {"parameters", named(system.parameters(), job.parameters)},
+            {"x_axis", axisJson(job.x_axis)},
+            {"y_axis", axisJson(job.y_axis)},
+            {"duration", job.duration},
+            {"integrator",
+             {{"method", toString(job.integrator.kind)},
+              {"dt", job.integrator.dt},
+              {"rtol", job.integrator.rtol},
+              {"atol", job.integrator.atol}}},
+            {"output_interval", job.output_interval},
+            {"classifier",
+             {{"equilibria", eq},
+              {"distance_tol", c.distance_tol},
+              {"rate_tol", c.rate_tol},
+              {"divergence_norm", c.divergence_norm},
+              {"recurrence_tol", c.recurrence_tol},
+              {"tail_fraction", c.tail_fraction}}},
+            {"chunk", {{"i_begin", job.i_begin}, {"i_end", job.iEnd()},
+                       {"j_begin", job.j_begin}, {"j_end", job.jEnd()}}}};
+}
+
+BasinJob basinJobFromJson(const nlohmann::json& j, const std::string& file,
+                          const DynamicalSystem& system) {
+    JsonCursor root(j, file);
+    root.allowOnly({"format", "version", "model", "formulation", "state", "parameters", "x_axis",
+                    "y_axis", "duration", "integrator", "output_interval", "classifier",
+                    "chunk", "description"});
+    if (root.string("format", "spinscape-basin-job") != "spinscape-basin-job")
+        root.child("format").fail("expected \"spinscape-basin-job\"");
+    BasinJob job;
+    job.model = root.string("model", "");
+    job.formulation = root.string("formulation", "");
+    job.x0 = root.has("state") ? unnamed(root.child("state"), system.states(), system.defaultState())
+                               : system.defaultState();
+    job.parameters = root.has("parameters")
+                         ? unnamed(root.child("parameters"), system.parameters(),
+                                   system.defaultParameters())
+                         : system.defaultParameters();
+    job.x_axis = axisFrom(root.child("x_axis"));
+    job.y_axis = axisFrom(root.child("y_axis"));
+    job.duration = root.number("duration", job.duration);
+    job.output_interval = root.number("output_interval", job.output_interval);
+    if (root.has("integrator")) {
+        JsonCursor in = root.child("integrator");
+        in.allowOnly({"method", "dt", "rtol", "atol"});
+        job.integrator.kind = parseIntegratorKind(in.string("method", "rk4"), file + ": /integrator/method");
+        job.integrator.dt = in.number("dt", job.integrator.dt);
+        job.integrator.rtol = in.number("rtol", job.integrator.rtol);
+        job.integrator.atol = in.number("atol", job.integrator.atol);
+    }
+    if (root.has("classifier")) {
+        JsonCursor c = root.child("classifier");
+        c.allowOnly({"equilibria", "distance_tol", "rate_tol", "divergence_norm",
+                     "recurrence_tol", "tail_fraction"});
+        auto& o = job.classifier;
+        if (c.has("equilibria"))
+            for (size_t k = 0; k < c.child("equilibria").size(); ++k) {
+                JsonCursor e = c.child("equilibria").at(k);
+                e.allowOnly({"label", "state"});
+                o.equilibria.push_back({e.child("label").string(),
+                                        unnamed(e.child("state"), system.states(),
+                                                Vector::Zero(system.stateCount()))});
+            }
+        o.distance_tol = c.number("distance_tol", o.distance_tol);
+        o.rate_tol = c.number("rate_tol", o.rate_tol);
+        o.divergence_norm = c.number("divergence_norm", o.divergence_norm);
+        o.recurrence_tol = c.number("recurrence_tol", o.recurrence_tol);
+        o.tail_fraction = c.number("tail_fraction", o.tail_fraction);
+    }
+    if (root.has("chunk")) {
+        JsonCursor c = root.child("chunk");
+        c.allowOnly({"i_begin", "i_end", "j_begin", "j_end"});
+        job.i_begin = static_cast<int>(c.number("i_begin", 0));
+        job.i_end = static_cast<int>(c.number("i_end", -1));
+        job.j_begin = static_cast<int>(c.number("j_begin", 0));
+        job.j_end = static_cast<int>(c.number("j_end", -1));
+    }
+    try {
+        job.validate(system);
+    } catch (const InputError& e) {
+        root.fail(e.what());
+    }
+    return job;
+}
+
+nlohmann::json toJson(const BasinResult& result, const DynamicalSystem& system) {
+    nlohmann::json cells = nlohmann::json::array();
+    for (const auto& c : result.cells) cells.push_back(c.label);
+    return {{"format", "spinscape-basin-result"},
+            {"version", 1},
+            {"job", toJson(result.job, system)},
+            {"labels", result.labels},
+            {"grid", {{"nx", result.job.x_axis.count}, {"ny", result.job.y_axis.count},
+                      {"order", "row j (y) major: index = j * nx + i; -1 = not computed"}}},
+            {"cells", cells},
+            {"cancelled", result.cancelled},
+            {"seconds", result.seconds}};
+}
+
+void writeBasinCsv(const std::string& path, const BasinResult& result,
+                   const DynamicalSystem& system) {
+    auto unit = [&](const std::string& name) {
+        if (auto i = system.stateIndex(name)) return system.states()[*i].display_unit;
+        if (auto i = system.parameterIndex(name)) return system.parameters()[*i].display_unit;
+        return std::string("1");
+    };
+    const auto& job = result.job;
+    writeFileAtomically(path, [&](std::ostream& out) {
+        out.precision(10);
+        out << "i,j," << job.x_axis.name << "[" << unit(job.x_axis.name) << "],"
+            << job.y_axis.name << "[" << unit(job.y_axis.name) << "],"
+            << "label,label_index,t_end[s],period[s],distance\n";
+        for (int j = 0; j < job.y_axis.count; ++j)
+            for (int i = 0; i < job.x_axis.count; ++i) {
+                const BasinCell& c = result.cell(i, j);
+                out << i << ',' << j << ',' << job.x_axis.node(i) << ',' << job.y_axis.node(j)
+                    << ',' << (c.label >= 0 ? result.labels[c.label] : "not_run") << ','
+                    << c.label << ',' << c.t_end << ',' << c.period << ',' << c.distance << '\n';
+            }
+    });
+}
+
+}  // namespace spinscape::core

@@ -29,6 +29,11 @@ nlohmann::json parseJsonDocument(std::string_view text, const std::string& sourc
         if (auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
         throw InputError(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
                          ": malformed JSON: " + what);
+    } catch (const nlohmann::json::exception& e) {
+        // e.g. out_of_range.406 "number overflow parsing '1e400'": no position is reported.
+        std::string what = e.what();
+        if (auto bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
+        throw InputError(source + ": malformed JSON: " + what);
     }
 }
 

@@ -58,7 +58,17 @@ EquationModel::EquationModel(EquationSpec spec) : spec_(std::move(spec)), id_(ne
     cache.last = static_cast<std::size_t>(&slot - cache.slots.data());
 }
 
-EquationModel::~EquationModel() = default;
+EquationModel::~EquationModel() {
+    // Free this thread's copy now; other threads' copies are evicted as their caches turn over
+    // (ids are never reused, so they can't be mistaken for a later model).
+    for (auto& slot : thread_cache.slots) {
+        if (slot.model_id == id_) {
+            slot.evaluator.reset();
+            slot.model_id = 0;
+            slot.last_use = 0;
+        }
+    }
+}
 
 EquationEvaluator& EquationModel::evaluator() const {
     ThreadCache& cache = thread_cache;

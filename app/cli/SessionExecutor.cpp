@@ -37,7 +37,7 @@ FigureRenderer& rendererSlot() {
 std::vector<std::string> commandArguments(const core::SessionRun& run, const fs::path& output_dir,
                                           const std::string& where) {
     std::vector<std::string> words;
-    static const std::set<std::string> reserved = {"id", "type", "outputs", "description"};
+    static const std::set<std::string> reserved = {"id", "type", "inputs", "outputs", "description"};
     for (const auto& [key, value] : run.spec.items()) {
         if (reserved.count(key)) continue;
         const std::string at = where + "/" + key;
@@ -54,15 +54,18 @@ std::vector<std::string> commandArguments(const core::SessionRun& run, const fs:
             words.insert(words.end(), {option, scalarText(value, at)});
         }
     }
-    if (run.spec.contains("outputs")) {
-        const json& outputs = run.spec["outputs"];
-        if (!outputs.is_object()) throw InputError(where + "/outputs: must be an object");
-        for (const auto& [key, value] : outputs.items()) {
-            if (!value.is_string()) throw InputError(where + "/outputs/" + key + ": must be a file name");
+    // "inputs" (files earlier runs wrote) and "outputs" are plain names in output_dir.
+    for (const char* group : {"inputs", "outputs"}) {
+        if (!run.spec.contains(group)) continue;
+        const json& files = run.spec[group];
+        const std::string at = where + "/" + group;
+        if (!files.is_object()) throw InputError(at + ": must be an object");
+        for (const auto& [key, value] : files.items()) {
+            if (!value.is_string()) throw InputError(at + "/" + key + ": must be a file name");
             const fs::path name = value.get<std::string>();
             if (name.has_parent_path() || name.is_absolute())
-                throw InputError(where + "/outputs/" + key + ": '" + name.string() +
-                                 "' must be a plain file name (outputs go to the output folder)");
+                throw InputError(at + "/" + key + ": '" + name.string() +
+                                 "' must be a plain file name (files live in the output folder)");
             words.insert(words.end(), {"--" + key, (output_dir / name).string()});
         }
     }

@@ -16,6 +16,13 @@ option(SPINSCAPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(SPINSCAPE_BUILD_TESTS "Build the test suite" ON)
 option(SPINSCAPE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
+# ccache, when present, lets several build folders of one tree share object files.
+find_program(SPINSCAPE_CCACHE ccache)
+if(SPINSCAPE_CCACHE)
+  set(CMAKE_C_COMPILER_LAUNCHER ${SPINSCAPE_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SPINSCAPE_CCACHE})
+endif()
+
 add_library(spinscape_warnings INTERFACE)
 # Aggregates such as Variable are brace-initialised with their leading fields only, by design.
 target_compile_options(spinscape_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)

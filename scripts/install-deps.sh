@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git ccache
   # core: linear algebra, file formats, expression models
   libeigen3-dev nlohmann-json3-dev libmuparser-dev
   # render: VTK 9.1 (non-Qt modules only) and off-screen Mesa

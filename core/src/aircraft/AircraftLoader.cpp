@@ -25,12 +25,15 @@ std::map<std::string, AerodynamicsParser>& registry() {
 }
 
 void parseHeader(const json& root, const JsonReader& r, AircraftData& a) {
-    r.checkKeys(root, "", {"format", "version", "name", "description", "source", "units", "mass", "geometry",
+    r.checkKeys(root, "", {"format", "version", "kind", "name", "description", "source", "units", "mass", "geometry",
                            "gravity", "limits", "atmosphere", "propulsion", "reference", "aerodynamics"});
     const std::string format = r.string(root, "", "format");
-    if (format != kAircraftFormatName) {
-        r.fail("/format", "'" + format + "' is not an aircraft model file (expected '" + kAircraftFormatName + "')");
+    if (format != kModelFormatName && format != kAircraftFormatName) {
+        r.fail("/format", "'" + format + "' is not a Spinscape model file (expected '" + kModelFormatName + "')");
     }
+    const auto kind = r.optionalString(root, "", "kind");
+    if (format == kModelFormatName && !kind) r.fail("", "missing required key 'kind' (\"aircraft\")");
+    if (kind && *kind != kAircraftKind) r.fail("/kind", "'" + *kind + "' is not an aircraft model (expected 'aircraft')");
     const json* version = r.optionalMember(root, "version");
     if (!version || !version->is_number_integer()) r.fail("/version", "missing or not an integer");
     if (version->get<int>() < 1 || version->get<int>() > kAircraftFormatVersion) {
@@ -198,6 +201,7 @@ AircraftData parseAircraftData(const json& root, const std::filesystem::path& ba
         if (!parser) r.fail("/aerodynamics/model", "unknown aerodynamic model '" + model + "'");
         a.aerodynamics = parser(aero, context);
     }
+    a.warnings = r.warnings();
     return a;
 }
 

@@ -26,8 +26,8 @@ void JsonReader::checkKeys(const json& obj, const std::string& path,
         if (!known) {
             std::string list;
             for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-            fail(path + "/" + key, "unknown key '" + key + "' (allowed here: " + list +
-                                       "; prefix a key with '_' to make it a comment)");
+            warnings_.push_back(file_ + ": " + path + "/" + key + ": unknown key '" + key + "' ignored (allowed here: " +
+                                list + "; prefix a key with '_' to make it a comment)");
         }
     }
 }

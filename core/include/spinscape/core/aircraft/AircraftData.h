@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "spinscape/core/DynamicalSystem.h"
 
@@ -133,6 +134,7 @@ struct AircraftData {
     double rotary_on_above_alpha_rad = 55.0 / kDegPerRad;
     double rotary_off_below_alpha_rad = 30.0 / kDegPerRad;
     std::string model_file;           ///< the file it was loaded from (empty if built in code)
+    std::vector<std::string> warnings;  ///< non-fatal problems found on load (unknown keys)
 };
 
 }  // namespace spinscape::core

@@ -1,5 +1,5 @@
 #pragma once
-// Loading an aircraft model file (format "spinscape-aircraft", version 1, described in
+// Loading an aircraft model file (format "spinscape-model", kind "aircraft", version 1, in
 // docs/model-format.md): JSON with mass, geometry, limits, atmosphere, propulsion, the
 // reference condition and an aerodynamic model, plus CSV tables with declared units.
 // Everything is converted to SI and radians on load.
@@ -17,6 +17,10 @@
 
 namespace spinscape::core {
 
+/// The common header of docs/model-format.md: format, version, kind.
+inline constexpr const char* kModelFormatName = "spinscape-model";
+inline constexpr const char* kAircraftKind = "aircraft";
+/// Older spelling of the header, accepted as an alias (kind then optional).
 inline constexpr const char* kAircraftFormatName = "spinscape-aircraft";
 inline constexpr int kAircraftFormatVersion = 1;
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace spinscape::core {
 
@@ -30,8 +31,9 @@ public:
     const std::string& file() const { return file_; }
 
     [[noreturn]] void fail(const std::string& path, const std::string& problem) const;
-    /// obj must be an object; throws unless every key is in allowed or starts with '_'
-    /// (keys with a leading underscore are comments).
+    /// obj must be an object (else throws); a key neither in allowed nor starting with '_'
+    /// (a comment) is recorded as a warning "<file>: <path>/<key>: unknown key ..." (the
+    /// shared model-format rule: files written for a later version still load).
     void checkKeys(const nlohmann::json& obj, const std::string& path,
                    std::initializer_list<const char*> allowed) const;
     const nlohmann::json& object(const nlohmann::json& parent, const std::string& path, const char* key) const;
@@ -46,8 +48,12 @@ public:
     /// A [low, high] pair of numbers with low <= high.
     std::pair<double, double> range(const nlohmann::json& parent, const std::string& path, const char* key) const;
 
+    /// The warnings recorded so far (unknown keys).
+    const std::vector<std::string>& warnings() const { return warnings_; }
+
 private:
     std::string file_;
+    mutable std::vector<std::string> warnings_;
 };
 
 /// Reads and parses a JSON file; a syntax error names the file, line and column.

@@ -18,10 +18,10 @@ namespace spinscape::core::analysis {
 
 struct NewtonOptions {
     double tolerance = 1e-10;  ///< on the scaled step and on the scaled residual |f|
-    int max_iterations = 40;
+    int max_iterations = 60;
     /// Largest scaled step; longer Newton steps are shortened to this (damping far from a
     /// root, where the linear model is poor). Scaled units (see scale below).
-    double max_step = 20.0;
+    double max_step = 50.0;
 };
 
 /// The deflation operator's exponents (Farrell et al. 2015 eq. 3.3: p = 2, shift = 1 are the

@@ -1,0 +1,211 @@
+#include "cli/ContinuationCli.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "spinscape/core/Error.h"
+#include "spinscape/core/analysis/Discovery.h"
+#include "spinscape/core/continuation/ResultIO.h"
+#include "spinscape/core/io/AtomicFile.h"
+#include "spinscape/core/models/ModelRegistry.h"
+#include "spinscape/core/trim/TrimConditions.h"
+
+namespace spinscape::app {
+
+using core::InputError;
+using core::Vector;
+namespace cont = core::continuation;
+
+std::string shortNumber(double v) {
+    std::ostringstream o;
+    o.precision(4);
+    o << v;
+    return o.str();
+}
+
+LoadedSystem loadSystem(const Arguments& args) {
+    LoadedSystem l;
+    l.model = args.required("model");
+    l.formulation = args.value("formulation").value_or("");
+    l.system = std::shared_ptr<const core::DynamicalSystem>(core::loadModel(l.model, l.formulation));
+    l.parameters = l.system->defaultParameters();
+    l.state = l.system->defaultState();
+    for (const std::string& text : args.values("set")) {
+        const auto [name, value] = parseAssignment(text, "--set");
+        if (auto k = l.system->parameterIndex(name)) {
+            l.parameters[*k] = l.system->parameters()[static_cast<std::size_t>(*k)].fromDisplay(value);
+        } else if (auto i = l.system->stateIndex(name)) {
+            l.state[*i] = l.system->states()[static_cast<std::size_t>(*i)].fromDisplay(value);
+        } else {
+            throw InputError("--set " + text + ": '" + name + "' is neither a parameter nor a state of " +
+                             l.system->name());
+        }
+        l.sets.push_back(text);
+    }
+    return l;
+}
+
+ParameterRange parseParameterRange(const core::DynamicalSystem& system, const std::string& text,
+                                   const std::string& option) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0)
+        throw InputError(option + ": '" + text + "' is not NAME=LOW:HIGH (e.g. delta_a=-20:20)");
+    ParameterRange r;
+    r.name = text.substr(0, eq);
+    const auto k = system.parameterIndex(r.name);
+    if (!k) throw InputError(option + ": '" + r.name + "' is not a parameter of " + system.name());
+    r.index = *k;
+    const auto [lo, hi] = parseRange(text.substr(eq + 1), option + " " + r.name);
+    const core::Variable& v = system.parameters()[static_cast<std::size_t>(r.index)];
+    r.min = v.fromDisplay(lo);
+    r.max = v.fromDisplay(hi);
+    return r;
+}
+
+std::vector<OptionSpec> continuationOptionSpecs() {
+    return {{"model"},        {"formulation"}, {"set", true, true}, {"method"},   {"ds"},
+            {"ds-min"},       {"ds-max"},      {"max-steps"},       {"tolerance"}, {"detection"},
+            {"scaling"}};
+}
+
+const char* const kContinuationOptionsHelp =
+    "  --model NAME|FILE      built-in model (alflex, f111a, cusp, fold, ...) or a model file\n"
+    "  --formulation F        e.g. alflex5 (default), alflex7; f111a: wind8 (default), body12,\n"
+    "                         wind6, wind5\n"
+    "  --set NAME=VALUE       fix a parameter (or a start state) in display units; repeatable\n"
+    "  --method pal|kubicek   pseudo-arclength (default) or Kubicek's local parameterisation\n"
+    "  --ds X, --ds-min X, --ds-max X   initial, smallest, largest step (scaled arclength)\n"
+    "  --max-steps N          points per direction (default 10000)\n"
+    "  --tolerance X          Newton tolerance (default 1e-9)\n"
+    "  --detection off|eigenvalues|detect|locate   work per point (default locate)\n"
+    "  --scaling internal|display   arclength in SI/radians or in display units (default\n"
+    "                         display: 1 deg, 1 deg/s, 1 ft/s weigh the same)\n";
+
+cont::ContinuationOptions continuationOptionsFrom(const Arguments& args) {
+    cont::ContinuationOptions o;
+    o.scaling = cont::ScalingMode::Display;
+    o.ds = 0.5;
+    o.ds_max = 2.0;
+    if (auto m = args.value("method")) o.method = cont::parseContinuationMethod(*m, "--method");
+    if (auto d = args.value("detection")) o.detection = cont::parseDetectionLevel(*d, "--detection");
+    if (auto s = args.value("scaling")) o.scaling = cont::parseScalingMode(*s, "--scaling");
+    if (o.scaling == cont::ScalingMode::Internal) {
+        o.ds = 0.01;
+        o.ds_max = 0.05;
+    }
+    o.ds = args.number("ds", o.ds);
+    o.ds_min = args.number("ds-min", o.ds_min);
+    o.ds_max = args.number("ds-max", o.ds_max);
+    if (o.ds > o.ds_max && !args.has("ds-max")) o.ds_max = o.ds;
+    o.max_steps = args.integer("max-steps", o.max_steps);
+    o.newton_tolerance = args.number("tolerance", o.newton_tolerance);
+    try {
+        o.validate();
+    } catch (const InputError& e) {
+        throw InputError(std::string("options --ds/--ds-min/--ds-max/--max-steps/--tolerance: ") + e.what());
+    }
+    return o;
+}
+
+namespace {
+
+/// A state from a JSON file: a results file's special point ("special_points"[N], FILE#N)
+/// or {"state": {"name": display value, ...}} (missing names keep the default).
+Vector stateFromFile(const LoadedSystem& l, const std::string& spec) {
+    std::string path = spec;
+    std::size_t index = 0;
+    if (const auto hash = spec.rfind('#'); hash != std::string::npos) {
+        path = spec.substr(0, hash);
+        index = static_cast<std::size_t>(parseNumber(spec.substr(hash + 1), "--start " + spec + " point"));
+    }
+    std::ifstream in(path);
+    if (!in) throw InputError("--start: cannot read '" + path + "' (give trivial, trim or a JSON file)");
+    nlohmann::json j;
+    try {
+        in >> j;
+    } catch (const std::exception& e) {
+        throw InputError("--start " + path + ": malformed JSON: " + e.what());
+    }
+    if (j.contains("special_points")) {
+        const auto& sps = j["special_points"];
+        if (!sps.is_array() || index >= sps.size())
+            throw InputError(path + ": /special_points/" + std::to_string(index) + " does not exist");
+        return cont::specialPointFromJson(sps[index], path + ": /special_points/" + std::to_string(index)).state;
+    }
+    if (!j.contains("state") || !j["state"].is_object())
+        throw InputError(path + ": expected \"special_points\" or a \"state\" object");
+    Vector x = l.state;
+    for (const auto& [name, value] : j["state"].items()) {
+        const auto i = l.system->stateIndex(name);
+        if (!i) throw InputError(path + ": /state/" + name + ": not a state of " + l.system->name());
+        if (!value.is_number()) throw InputError(path + ": /state/" + name + ": not a number");
+        x[*i] = l.system->states()[static_cast<std::size_t>(*i)].fromDisplay(value.get<double>());
+    }
+    return x;
+}
+
+}  // namespace
+
+Vector startState(const LoadedSystem& l, const Vector& p, const std::string& start, std::string& note) {
+    Vector x;
+    if (start == "trivial" || start == "default") {
+        x = l.state;
+    } else if (start == "trim") {
+        core::TrimSpec spec;  // equilibrium at the given parameters, from the default state
+        const core::TrimResult t = core::trim(*l.system, l.state, p, spec);
+        if (!t.converged()) throw InputError("--start trim: trim did not converge (" + t.reason + ")");
+        x = t.x;
+        note = "start: trim (" + t.condition + ")";
+        return x;
+    } else {
+        x = stateFromFile(l, start);
+    }
+    Vector f(l.system->stateCount());
+    l.system->evaluate(x, p, f);
+    const Vector scale = core::analysis::displayScale(*l.system);
+    if (f.cwiseQuotient(scale).norm() <= 1e-8) {
+        note.clear();  // nothing to say: the start is an equilibrium as given
+        return x;
+    }
+    const auto r = core::analysis::equilibriumFrom(*l.system, x, p);
+    if (!r.converged)
+        throw InputError("--start " + start + ": not an equilibrium at the given parameters and Newton "
+                         "did not converge from it (try --start FILE with a closer state)");
+    note = "start: " + start + " state was not an equilibrium; Newton-corrected by " +
+           shortNumber((r.state - x).cwiseQuotient(scale).norm()) + " (display units)";
+    return r.state;
+}
+
+void checkOutputs(const Arguments& args, const std::vector<std::string>& options) {
+    for (const std::string& o : options)
+        if (auto path = args.value(o)) {
+            try {
+                core::checkWritable(*path);
+            } catch (const InputError& e) {
+                throw InputError("--" + o + ": " + e.what());
+            }
+        }
+}
+
+std::string describeSpecialPoint(const core::DynamicalSystem& s, const cont::SpecialPoint& sp,
+                                 Eigen::Index free, Eigen::Index shown_state) {
+    std::ostringstream o;
+    const core::Variable& v = s.parameters()[static_cast<std::size_t>(free)];
+    o << cont::label(sp.type) << ' ' << v.name << '=' << shortNumber(v.toDisplay(sp.parameters[free]))
+      << ' ' << v.display_unit;
+    if (shown_state >= 0 && shown_state < sp.state.size()) {
+        const core::Variable& x = s.states()[static_cast<std::size_t>(shown_state)];
+        o << ' ' << x.name << '=' << shortNumber(x.toDisplay(sp.state[shown_state])) << ' ' << x.display_unit;
+    }
+    if (!sp.converged) o << " (not located)";
+    return o.str();
+}
+
+nlohmann::json runRecord(const std::string& command, const std::vector<std::string>& args,
+                         const LoadedSystem& l) {
+    return {{"command", command}, {"args", args}, {"model", l.model},
+            {"formulation", l.formulation}, {"sets", l.sets}};
+}
+
+}  // namespace spinscape::app

@@ -1,0 +1,144 @@
+// spinscape continue: one-parameter continuation of equilibria from a start point, with
+// optional discovery of disconnected branches and branch switching (issue 4 items 1-4, 7-8).
+
+#include <algorithm>
+#include <iostream>
+#include <sstream>
+
+#include "cli/Command.h"
+#include "cli/ContinuationCli.h"
+#include "spinscape/core/Error.h"
+#include "spinscape/core/analysis/BranchDiscovery.h"
+#include "spinscape/core/analysis/SurfaceIO.h"
+#include "spinscape/core/continuation/Continuation.h"
+#include "spinscape/core/continuation/ResultIO.h"
+
+namespace spinscape::app {
+namespace {
+
+using core::InputError;
+using core::Vector;
+namespace cont = core::continuation;
+namespace an = core::analysis;
+
+const char* const kHelp =
+    "Usage: spinscape continue --model M --free NAME=LO:HI [options]\n\n"
+    "One-parameter continuation of equilibria f(x, NAME) = 0 from a start point, with\n"
+    "stability (S/U/L labels) and special points (LP, HB, BP, EP) at every point.\n\n"
+    "  --free NAME=LO:HI      the free parameter and its range (display units)\n"
+    "  --start S              trivial|default (the model's default state), trim (equilibrium\n"
+    "                         trim from the default state), FILE.json (a results file: its\n"
+    "                         first special point, FILE.json#N for the N-th; or {\"state\":\n"
+    "                         {name: value}}). Not an equilibrium: Newton-corrected, and said.\n"
+    "  --both                 continue in both directions from the start (else increasing)\n"
+    "  --switch               switch branches at every BP found; include those branches\n"
+    "  --discover             also search for disconnected branches: multi-start Newton and\n"
+    "                         deflation at 5 values of the free parameter; mirror images\n"
+    "  --starts N             random starts per search value (default 64)\n"
+    "  --output FILE.csv      one row per point: parameters, states (name[unit]), stability\n"
+    "  --special FILE.json    branches, special points, options and this run (reproducible)\n"
+    "  --show STATE           state shown in the summary (default: the first state)\n";
+
+const char* const kExample =
+    "\nExample:\n"
+    "  spinscape continue --model alflex --free delta_a=-20:20 --set delta_e=7 --start trivial \\\n"
+    "      --both --output branch.csv --special special.json\n";
+
+std::vector<OptionSpec> specs() {
+    auto s = continuationOptionSpecs();
+    for (OptionSpec o : std::vector<OptionSpec>{{"free"}, {"start"}, {"both", false}, {"switch", false},
+                                                {"discover", false}, {"starts"}, {"output"},
+                                                {"special"}, {"show"}})
+        s.push_back(o);
+    return s;
+}
+
+std::string summary(const core::DynamicalSystem& sys, const std::vector<cont::Branch>& branches,
+                    Eigen::Index free, Eigen::Index shown) {
+    std::size_t points = 0;
+    std::vector<std::string> labels;
+    for (const auto& b : branches) {
+        points += b.points.size();
+        for (const auto& sp : b.special_points)
+            if (sp.type != cont::SpecialPointType::EP) labels.push_back(describeSpecialPoint(sys, sp, free, shown));
+    }
+    std::ostringstream o;
+    o << "continue: " << branches.size() << (branches.size() == 1 ? " branch, " : " branches, ") << points
+      << " points, " << labels.size() << " special points";
+    for (std::size_t i = 0; i < labels.size(); ++i) o << (i ? "; " : ": ") << labels[i];
+    if (!branches.empty())
+        o << " (stop: " << cont::toString(branches[0].stop_backward) << "/"
+          << cont::toString(branches[0].stop_forward) << ")";
+    return o.str();
+}
+
+int run(const std::vector<std::string>& argv) {
+    const Arguments args(argv, specs(), "continue");
+    if (!args.positionals().empty())
+        throw InputError("unexpected argument '" + args.positionals().front() + "' (see --help)");
+    if (!args.has("output") && !args.has("special"))
+        throw InputError("give --output FILE.csv and/or --special FILE.json");
+    checkOutputs(args, {"output", "special"});
+    const LoadedSystem loaded = loadSystem(args);
+    const auto& sys = *loaded.system;
+    const ParameterRange free = parseParameterRange(sys, args.required("free"), "--free");
+    const cont::ContinuationOptions options = continuationOptionsFrom(args);
+    Vector p = loaded.parameters;
+    std::string note;
+    if (p[free.index] < free.min || p[free.index] > free.max) {
+        p[free.index] = std::clamp(p[free.index], free.min, free.max);
+        note = free.name + " started at the range end; ";
+    }
+    std::string start_note;
+    const Vector x0 = startState(loaded, p, args.value("start").value_or("trivial"), start_note);
+    note += start_note;
+    Eigen::Index shown = 0;
+    if (auto s = args.value("show")) shown = sys.requireStateIndex(*s);
+
+    cont::ContinuationProblem problem;
+    problem.system = loaded.system;
+    problem.free_parameter = free.index;
+    problem.parameters = p;
+    problem.start_state = x0;
+    problem.parameter_min = free.min;
+    problem.parameter_max = free.max;
+    std::vector<cont::Branch> branches;
+    std::vector<std::string> origins;
+    const bool both = args.has("both");
+    if (args.has("discover") || args.has("switch")) {
+        an::BranchDiscoveryOptions d;
+        d.multistart = args.has("discover");
+        d.switch_at_branch_points = args.has("switch");
+        d.discovery.random_starts = args.integer("starts", 64);
+        if (d.discovery.random_starts < 1) throw InputError("--starts: must be at least 1");
+        auto result = an::discoverBranches(problem, options, d);
+        for (auto& db : result.branches) {
+            branches.push_back(std::move(db.branch));
+            origins.emplace_back(an::toString(db.origin));
+        }
+    } else {
+        branches.push_back(both ? cont::continueBothDirections(problem, options)
+                                : cont::continueBranch(problem, options, cont::Direction::Forward));
+        origins.emplace_back("start");
+    }
+    if (auto out = args.value("output")) cont::writeBranchesCsv(*out, sys, branches);
+    if (auto sp = args.value("special")) {
+        nlohmann::json j = cont::resultsJson(sys, branches, {});
+        j["run"] = runRecord("continue", argv, loaded);
+        j["run"]["free"] = {{"name", free.name},
+                            {"min", sys.parameters()[static_cast<std::size_t>(free.index)].toDisplay(free.min)},
+                            {"max", sys.parameters()[static_cast<std::size_t>(free.index)].toDisplay(free.max)}};
+        j["run"]["branch_origins"] = origins;
+        j["run"]["note"] = note;
+        an::writeJson(*sp, j);
+    }
+    // One line: the summary, then what was done to the start (if anything).
+    std::cout << summary(sys, branches, free.index, shown) << (note.empty() ? "" : " [" + note + "]") << "\n";
+    return 0;
+}
+
+const RegisterCommand registration({"continue", "one-parameter continuation of equilibria (branches, stability, LP/HB/BP)",
+                                    std::string(kHelp) + kContinuationOptionsHelp + kExample, run});
+
+}  // namespace
+}  // namespace spinscape::app

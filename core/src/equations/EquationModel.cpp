@@ -27,7 +27,15 @@ struct EvaluatorSlot {
 };
 constexpr std::size_t kSlotsPerThread = 16;
 
+// Trivially destructible, so still readable while the main thread's statics are destroyed
+// (after its thread_local cache): a model held in a static registry must not touch the cache.
+thread_local bool thread_cache_alive = false;
+
 struct ThreadCache {
+    ThreadCache() { thread_cache_alive = true; }
+    ~ThreadCache() { thread_cache_alive = false; }
+    ThreadCache(const ThreadCache&) = delete;
+    ThreadCache& operator=(const ThreadCache&) = delete;
     std::array<EvaluatorSlot, kSlotsPerThread> slots;
     std::uint64_t clock = 0;
     std::size_t last = 0;
@@ -61,6 +69,7 @@ EquationModel::EquationModel(EquationSpec spec) : spec_(std::move(spec)), id_(ne
 EquationModel::~EquationModel() {
     // Free this thread's copy now; other threads' copies are evicted as their caches turn over
     // (ids are never reused, so they can't be mistaken for a later model).
+    if (!thread_cache_alive) return;
     for (auto& slot : thread_cache.slots) {
         if (slot.model_id == id_) {
             slot.evaluator.reset();

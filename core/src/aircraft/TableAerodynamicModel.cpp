@@ -166,7 +166,9 @@ void TableAerodynamicModel::addTerm(const AeroTerm& term, const Inputs& in, doub
         double x0[3], tg0[3] = {0, 0, 0};
         for (int k = 0; k < dim; ++k) x0[k] = vars[static_cast<size_t>(k)] == TableVariable::OmegaHat ? 0.0 : x[k];
         tv -= grad ? table.evaluateWithGradient(x0, tg0) : table.evaluate(x0);
-        for (int k = 0; k < dim; ++k) tg[k] -= tg0[k];
+        // table(alpha, 0) does not vary with omega_hat: subtract only the other derivatives.
+        for (int k = 0; k < dim; ++k)
+            if (vars[static_cast<size_t>(k)] != TableVariable::OmegaHat) tg[k] -= tg0[k];
     }
     const int f = static_cast<int>(term.factor);
     const double fv = in.factor[f];

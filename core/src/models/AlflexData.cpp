@@ -128,11 +128,13 @@ void parseRanges(const JsonReader& r, const json& root, AlflexData& d) {
 AlflexData parseAlflexData(const json& root, const std::string& file_label) {
     const JsonReader r(file_label);
     if (!root.is_object()) r.fail("", "expected a JSON object");
-    r.checkKeys(root, "", {"kind", "format_version", "name", "description", "source", "mass", "g",
+    r.checkKeys(root, "", {"format", "version", "kind", "name", "description", "source", "mass", "g",
                            "inertia", "geometry", "reference", "derivatives", "parameter_ranges"});
     if (r.string(root, "", "kind") != "alflex") r.fail("/kind", "expected \"alflex\"");
-    if (r.number(root, "", "format_version") != 1.0)
-        r.fail("/format_version", "unsupported version (this program reads version 1)");
+    if (r.string(root, "", "format") != "spinscape-model")
+        r.fail("/format", "expected \"spinscape-model\"");
+    if (r.number(root, "", "version") != 1.0)
+        r.fail("/version", "unsupported version (this program reads version 1)");
     AlflexData d;
     d.name = r.optionalString(root, "", "name").value_or("alflex");
     d.source = r.optionalString(root, "", "source").value_or("");

@@ -1,0 +1,116 @@
+// spinscape trim: a flight condition or a general equilibrium, as JSON.
+
+#include <cmath>
+#include <iostream>
+
+#include "cli/Command.h"
+#include "cli/ModelOptions.h"
+#include "spinscape/core/Error.h"
+#include "spinscape/core/io/AtomicFile.h"
+#include "spinscape/core/trim/TrimConditions.h"
+
+namespace spinscape::app {
+namespace {
+
+using core::InputError;
+using core::kDegPerRad;
+
+nlohmann::json resultJson(const core::DynamicalSystem& s, const core::TrimResult& r) {
+    core::Vector f(s.stateCount()), y(static_cast<Eigen::Index>(s.outputs().size()));
+    s.evaluate(r.x, r.p, f);
+    s.evaluateOutputs(r.x, r.p, y);
+    nlohmann::json eig = nlohmann::json::array();
+    for (const auto& e : r.eigenvalues) eig.push_back({e.real(), e.imag()});
+    auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    return {{"status", core::toString(r.status)}, {"reason", r.reason},
+            {"residual_norm", finite(r.residual_norm)}, {"condition_number", finite(r.condition_number)},
+            {"iterations", r.iterations}, {"stable", r.stable},
+            {"state", namedValues(s.states(), r.x)}, {"parameters", namedValues(s.parameters(), r.p)},
+            {"outputs", namedValues(s.outputs(), y)}, {"f", namedRates(s.states(), f)},
+            {"eigenvalues[1/s]", eig}, {"warnings", r.warnings}};
+}
+
+core::TrimSpec specFrom(const Arguments& a, const ModelSelection& m) {
+    const std::string name = a.value("condition").value_or("equilibrium");
+    const auto c = core::parseTrimCondition(name);
+    if (!c) throw InputError("--condition: '" + name + "' is not level, climb, turn, roll or equilibrium");
+    core::TrimSpec spec;
+    spec.condition = *c;
+    if (auto v = m.system->stateIndex("V"); v && m.wasAssigned("V")) spec.V_mps = m.state[*v];
+    if (auto g = a.optionalNumber("gamma")) spec.gamma_rad = *g / kDegPerRad;
+    if (auto b = a.optionalNumber("bank")) spec.bank_rad = *b / kDegPerRad;
+    if (auto n = a.optionalNumber("load-factor")) spec.load_factor = *n;
+    if (auto p = a.optionalNumber("roll-rate")) spec.roll_rate_radps = *p / kDegPerRad;
+    spec.free_parameters = a.values("free");
+    if (spec.condition == core::TrimCondition::Climb && !a.has("gamma"))
+        throw InputError("--condition climb needs --gamma DEG");
+    return spec;
+}
+
+int runTrim(const std::vector<std::string>& args) {
+    auto specs = modelOptionSpecs();
+    for (const char* o : {"condition", "gamma", "bank", "load-factor", "roll-rate", "output", "multistart", "seed"})
+        specs.push_back({o});
+    specs.push_back({"free", true, true});
+    const Arguments a(args, specs, "trim");
+    if (auto out = a.value("output")) core::checkWritable(*out);
+    const ModelSelection m = selectModel(a);
+    const core::TrimSpec spec = specFrom(a, m);
+    nlohmann::json j{{"model", m.system->name()}, {"condition", core::toString(spec.condition)},
+                     {"settings", m.texts}};
+    int status = 0;
+    if (a.has("multistart")) {
+        if (spec.condition != core::TrimCondition::Equilibrium)
+            throw InputError("--multistart searches general equilibria: use --condition equilibrium");
+        core::MultiStartOptions o;
+        o.starts = a.integer("multistart", 64);
+        o.seed = static_cast<unsigned>(a.integer("seed", 1));
+        if (o.starts < 1) throw InputError("--multistart: needs at least 1 start");
+        const auto found = core::multiStartEquilibria(*m.system, m.parameters, o);
+        j["equilibria"] = nlohmann::json::array();
+        for (const auto& f : found) {
+            nlohmann::json e = resultJson(*m.system, f.result);
+            e["hits"] = f.hits;
+            e["has_mirror_image"] = f.has_mirror;
+            j["equilibria"].push_back(e);
+        }
+        std::cerr << "spinscape trim: " << found.size() << " distinct equilibria from " << o.starts << " starts\n";
+    } else {
+        const core::TrimResult r = core::trim(*m.system, m.state, m.parameters, spec);
+        j["result"] = resultJson(*m.system, r);
+        if (!r.converged()) {
+            std::cerr << "spinscape trim: " << core::toString(r.status) << ": " << r.reason << "\n";
+            status = 1;
+        }
+    }
+    writeJson(a, j);
+    return status;
+}
+
+const RegisterCommand kRegister(
+    {"trim", "trim a flight condition or find equilibria (JSON out)",
+     std::string(
+         "Usage: spinscape trim --model NAME|FILE [--formulation F] [--condition C] [options]\n\n"
+         "Solves f(x, p) = 0 with the condition's equations by Levenberg-Marquardt and prints JSON:\n"
+         "status (converged, not converged, singular, out of limits), reason, residual norm,\n"
+         "Jacobian condition number, iterations, state, parameters, outputs, eigenvalues.\n"
+         "Exit status 1 when the trim did not converge (the JSON is still written).\n\n"
+         "Conditions:\n"
+         "  level        straight and level at V (--set V=...) and h (--set h=...): solves alpha,\n"
+         "               theta, delta_e, thrust (and beta, delta_a, delta_r) - wind8\n"
+         "  climb        the same at --gamma DEG (negative: descent)\n"
+         "  turn         coordinated (beta = 0) level turn at --bank DEG or --load-factor N - wind8\n"
+         "  roll         steady roll about the velocity vector at --roll-rate DEG/S, beta = 0,\n"
+         "               solving delta_a, delta_r - wind5 or wind6 (g = 0)\n"
+         "  equilibrium  f = 0 from the given state (default), any model; --free NAME adds a\n"
+         "               parameter to the unknowns; --multistart N searches from N random starts\n"
+         "               and merges duplicates and mirror images (--seed S)\n\n") +
+         kModelOptionsHelp +
+         "  --output FILE          write the JSON to FILE (atomically) instead of stdout\n\n"
+         "Examples:\n"
+         "  spinscape trim --model f111a --condition level --set h=20000 --set V=500\n"
+         "  spinscape trim --model alflex --condition equilibrium --set delta_e=7 --set delta_a=0\n",
+     runTrim});
+
+}  // namespace
+}  // namespace spinscape::app

@@ -76,6 +76,7 @@ void Table::buildCells() {
     const size_t n1 = axes_[1].nodes.size();
     const size_t n2 = axes_.size() > 2 ? axes_[2].nodes.size() : 1;
     cell_stride_ = 16;
+    n1_cells_ = static_cast<int>(n1) - 1;
     slice_stride_ = static_cast<int>((n0 - 1) * (n1 - 1) * 16);
     cells_.assign(static_cast<size_t>(slice_stride_) * n2, 0.0);
     std::vector<double> slice(n0 * n1);
@@ -201,8 +202,7 @@ double Table::evaluateSlice(int slice, const Cell* c, double* g) const {
         if (g) g[0] = c[0].clamped ? 0.0 : k[1] + s * (2.0 * k[2] + 3.0 * s * k[3]);
         return k[0] + s * (k[1] + s * (k[2] + s * k[3]));
     }
-    const int n1 = static_cast<int>(axes_[1].nodes.size());
-    const double* k = base + 16 * (c[0].index * (n1 - 1) + c[1].index);
+    const double* k = base + 16 * (c[0].index * n1_cells_ + c[1].index);
     const double t = c[1].offset;
     double p[4], dp[4];
     for (int m = 0; m < 4; ++m) {
@@ -223,7 +223,11 @@ double Table::evaluateWithGradient(const double* x, double* grad) const {
     Cell c[3];
     const int dim = dimension();
     for (int k = 0; k < dim; ++k) c[k] = locate(k, x[k]);
-    if (dim < 3) return evaluateSlice(0, c, grad);
+    return evaluateAt(c, grad);
+}
+
+double Table::evaluateAt(const TableCell* c, double* grad) const {
+    if (axes_.size() < 3) return evaluateSlice(0, c, grad);
     // Third axis: linear between the neighbouring 2-D slices.
     const std::vector<double>& z = axes_[2].nodes;
     const double h = z[static_cast<size_t>(c[2].index) + 1] - z[static_cast<size_t>(c[2].index)];

@@ -70,6 +70,7 @@ struct TableAerodynamicModel::Inputs {
     double domega[4];  ///< d omega_hat / d (alpha, p, r, V)
     double factor[kFactorCount];
     FactorGradient dfactor[kFactorCount];
+    TableCell cells[16];  ///< kMaxSharedAxes
 };
 
 TableAerodynamicModel::TableAerodynamicModel(std::vector<Table> tables, std::vector<AeroTerm> terms,
@@ -84,6 +85,23 @@ TableAerodynamicModel::TableAerodynamicModel(std::vector<Table> tables, std::vec
             if (*v == TableVariable::OmegaHat) uses_omega_ = true;
         }
         table_variables_.push_back(vars);
+    }
+    for (size_t t = 0; t < tables_.size(); ++t) {
+        std::array<int, 3> ids{-1, -1, -1};
+        for (int k = 0; k < tables_[t].dimension(); ++k) {
+            const TableVariable v = table_variables_[t][static_cast<size_t>(k)];
+            for (size_t a = 0; a < shared_axes_.size(); ++a) {
+                const SharedAxis& s = shared_axes_[a];
+                if (s.variable == v && tables_[t].sameAxis(k, tables_[static_cast<size_t>(s.table)], s.axis)) {
+                    ids[static_cast<size_t>(k)] = static_cast<int>(a);
+                }
+            }
+            if (ids[static_cast<size_t>(k)] < 0 && shared_axes_.size() < kMaxSharedAxes) {
+                shared_axes_.push_back({v, static_cast<int>(t), k});
+                ids[static_cast<size_t>(k)] = static_cast<int>(shared_axes_.size()) - 1;
+            }
+        }
+        table_axis_ids_.push_back(ids);
     }
     auto check = [&](const std::vector<AeroTerm>& list) {
         for (const AeroTerm& term : list) {
@@ -126,6 +144,10 @@ TableAerodynamicModel::Inputs TableAerodynamicModel::makeInputs(const AeroState&
         in.domega[2] = sa * kb;
         in.domega[3] = -in.var[5] * invV;
     }
+    for (size_t a = 0; a < shared_axes_.size(); ++a) {
+        const SharedAxis& sa_ = shared_axes_[a];
+        in.cells[a] = tables_[static_cast<size_t>(sa_.table)].locate(sa_.axis, in.var[static_cast<int>(sa_.variable)]);
+    }
     // BACTM eqs B.4.2-3: while RB data is in, p -> p sin(alpha), r -> r cos(alpha).
     const bool sub = s.rotary_on && rotary_ && rotary_->substitute_rates;
     const double pf = sub ? sa : 1.0, rf = sub ? ca : 1.0;
@@ -159,9 +181,15 @@ void TableAerodynamicModel::addTerm(const AeroTerm& term, const Inputs& in, doub
     const Table& table = tables_[static_cast<size_t>(term.table)];
     const auto& vars = table_variables_[static_cast<size_t>(term.table)];
     const int dim = table.dimension();
+    const auto& ids = table_axis_ids_[static_cast<size_t>(term.table)];
     double x[3], tg[3] = {0, 0, 0};
-    for (int k = 0; k < dim; ++k) x[k] = in.var[static_cast<int>(vars[static_cast<size_t>(k)])];
-    double tv = grad ? table.evaluateWithGradient(x, tg) : table.evaluate(x);
+    TableCell cells[3];
+    for (int k = 0; k < dim; ++k) {
+        x[k] = in.var[static_cast<int>(vars[static_cast<size_t>(k)])];
+        const int id = ids[static_cast<size_t>(k)];
+        cells[k] = id >= 0 ? in.cells[id] : table.locate(k, x[k]);
+    }
+    double tv = table.evaluateAt(cells, grad ? tg : nullptr);
     if (term.subtract_zero_rate) {
         double x0[3], tg0[3] = {0, 0, 0};
         for (int k = 0; k < dim; ++k) x0[k] = vars[static_cast<size_t>(k)] == TableVariable::OmegaHat ? 0.0 : x[k];

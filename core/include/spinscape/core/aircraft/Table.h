@@ -21,6 +21,14 @@ struct TableAxis {
     std::vector<double> nodes;  ///< at least 2, strictly increasing
 };
 
+/// Where an argument falls on one axis: the cell and the offset from its left node, after
+/// clamping. Computed once per axis and shared by tables with identical axes.
+struct TableCell {
+    int index = 0;        ///< cell index along the axis (0 .. n-2)
+    double offset = 0.0;  ///< x - node[index] after clamping
+    bool clamped = false;
+};
+
 class Table {
 public:
     /// values are ordered with the first axis slowest: value(i0, i1, i2) =
@@ -43,18 +51,21 @@ public:
     double evaluateWithGradient(const double* x, double* grad) const;
     /// Index of the first axis whose argument lies outside the nodes, or -1.
     int outsideAxis(const double* x) const;
+    /// The cell of argument x on axis k (clamped); evaluateAt(cells) with one cell per axis
+    /// equals evaluateWithGradient(x). Lets a model locate shared axes once per call.
+    TableCell locate(int axis, double x) const;
+    double evaluateAt(const TableCell* cells, double* grad) const;
+    /// True if axis k of this table and axis j of other have the same nodes.
+    bool sameAxis(int k, const Table& other, int j) const {
+        return axes_[static_cast<size_t>(k)].nodes == other.axes_[static_cast<size_t>(j)].nodes;
+    }
 
 private:
     struct AxisLookup {
         double lo = 0.0, hi = 0.0, inv_step = 0.0;
         bool uniform = false;
     };
-    struct Cell {
-        int index;      ///< cell index along the axis (0 .. n-2)
-        double offset;  ///< x - node[index] after clamping
-        bool clamped;
-    };
-    Cell locate(int axis, double x) const;
+    using Cell = TableCell;
     void buildCells();
     void buildSlice1D(const std::vector<double>& y, double* out) const;
     void buildSlice2D(const std::vector<double>& f, double* out) const;
@@ -65,6 +76,7 @@ private:
     std::vector<AxisLookup> lookup_;
     std::vector<double> values_;
     Interpolation interpolation_;
+    int n1_cells_ = 1;      ///< cells along axis 1 (row stride of a 2-D slice)
     int cell_stride_ = 0;   ///< doubles per cell: 4 (1-D) or 16 (2-D)
     int slice_stride_ = 0;  ///< doubles per 2-D slice
     std::vector<double> cells_;

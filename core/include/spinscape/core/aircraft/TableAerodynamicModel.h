@@ -103,8 +103,17 @@ private:
     AeroCoefficients evaluate(const AeroState& s, const Controls& u, const ReferenceGeometry& g,
                               AeroCoefficientGradient* grad) const;
 
+    /// Axes shared by several tables (same variable, same nodes) are located once per call.
+    static constexpr int kMaxSharedAxes = 16;
+    struct SharedAxis {
+        TableVariable variable;
+        int table, axis;  ///< a representative table and its axis
+    };
+
     std::vector<Table> tables_;
     std::vector<std::array<TableVariable, 3>> table_variables_;
+    std::vector<std::array<int, 3>> table_axis_ids_;  ///< index into shared_axes_, or -1
+    std::vector<SharedAxis> shared_axes_;
     std::vector<AeroTerm> terms_;
     std::optional<RotaryBalanceTerms> rotary_;
     bool uses_omega_ = false;

@@ -18,8 +18,8 @@ double flightField(const FlightState& s, int k) {
 }  // namespace
 
 ControlledSystem::ControlledSystem(const DynamicalSystem& system, Vector parameters,
-                                   ControlSchedule schedule)
-    : system_(system), kinematics_(system), schedule_(std::move(schedule)),
+                                   ControlSchedule schedule, double reference_speed)
+    : system_(system), kinematics_(system, reference_speed), schedule_(std::move(schedule)),
       p0_(std::move(parameters)) {
     n_ = system.stateCount();
     naux_ = static_cast<Eigen::Index>(kinematics_.auxiliaries().size());

@@ -18,7 +18,8 @@ const char* FlightKinematics::auxName(Aux a) {
     return names[a];
 }
 
-FlightKinematics::FlightKinematics(const DynamicalSystem& system) {
+FlightKinematics::FlightKinematics(const DynamicalSystem& system, double reference_speed)
+    : reference_speed_(reference_speed) {
     const auto& s = system.states();
     const auto& p = system.parameters();
     iu_ = indexOf(s, {"u"});
@@ -38,7 +39,8 @@ FlightKinematics::FlightKinematics(const DynamicalSystem& system) {
     const bool rates = ip_ >= 0 && iq_ >= 0 && ir_ >= 0;
     if (rates && iu_ >= 0 && iv_ >= 0 && iw_ >= 0) formulation_ = "body";
     else if (rates && ialpha_ >= 0 && ibeta_ >= 0 && iV_ >= 0) formulation_ = "wind";
-    else if (rates && ialpha_ >= 0 && ibeta_ >= 0 && pV_ >= 0) formulation_ = "angles";
+    else if (rates && ialpha_ >= 0 && ibeta_ >= 0 && (pV_ >= 0 || std::isfinite(reference_speed)))
+        formulation_ = "angles";
     if (!isFlight()) return;
     for (int a = 0; a < kAuxCount; ++a) {
         istate_[a] = indexOf(s, {auxName(static_cast<Aux>(a))});
@@ -74,7 +76,7 @@ void FlightKinematics::state(const double* x, ConstVectorRef p, const double* au
     } else {
         s.alpha = x[ialpha_];
         s.beta = x[ibeta_];
-        s.V = formulation_ == "wind" ? x[iV_] : p[pV_];
+        s.V = formulation_ == "wind" ? x[iV_] : pV_ >= 0 ? p[pV_] : reference_speed_;
         const double cb = std::cos(s.beta);
         s.u = s.V * std::cos(s.alpha) * cb;
         s.v = s.V * std::sin(s.beta);

@@ -20,7 +20,9 @@ public:
     /// parameters: the fixed values (internal units) of every parameter; channels override
     /// theirs. Throws InputError naming an unknown parameter or feedback quantity, or a
     /// channel given twice.
-    ControlledSystem(const DynamicalSystem& system, Vector parameters, ControlSchedule schedule);
+    /// reference_speed: see FlightKinematics (ALFLEX's fixed V).
+    ControlledSystem(const DynamicalSystem& system, Vector parameters, ControlSchedule schedule,
+                     double reference_speed = std::numeric_limits<double>::quiet_NaN());
 
     Eigen::Index dimension() const override { return n_ + nact_ + naux_; }
     void operator()(double t, ConstVectorRef z, VectorRef dz) const override;

@@ -8,6 +8,7 @@
 // density uses the parameter h, the ALFLEX-5 gravity is frozen at its reference trim).
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,10 @@ public:
     /// Attitude/position quantities that can be auxiliary, in this order.
     enum Aux { kPhi, kTheta, kPsi, kX, kY, kH, kAuxCount };
 
-    explicit FlightKinematics(const DynamicalSystem& system);
+    /// reference_speed [m/s]: V for angle-only formulations that have no V state or
+    /// parameter (ALFLEX: V is fixed by the model file); NaN = none.
+    explicit FlightKinematics(const DynamicalSystem& system,
+                              double reference_speed = std::numeric_limits<double>::quiet_NaN());
 
     /// "body", "wind", "angles" (alpha, beta states, V a parameter) or "generic".
     const std::string& formulation() const { return formulation_; }
@@ -68,6 +72,7 @@ private:
     int ip_ = -1, iq_ = -1, ir_ = -1;
     std::array<int, kAuxCount> istate_{};  ///< state index of phi..h, or -1 when auxiliary
     std::array<int, kAuxCount> iaux_{};    ///< position in the aux vector, or -1
+    double reference_speed_ = 0.0;
     int pV_ = -1, pg_ = -1, ph_ = -1, ptheta0_ = -1, palpha0_ = -1;
     std::vector<Aux> aux_;
 };

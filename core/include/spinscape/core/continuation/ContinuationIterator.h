@@ -34,8 +34,10 @@ public:
     ContinuationIterator(ContinuationProblem problem, ContinuationOptions options,
                          Direction direction = Direction::Forward);
     /// Start from a point with a given initial tangent (dx, dlambda) of size n + 1, e.g. for
-    /// branch switching: the first point is corrected on the hyperplane through start along
-    /// the tangent at distance options.ds, and the start point itself is not recorded.
+    /// branch switching. The start point is recorded as point 0 as given (it should be a
+    /// located point such as a BP, where Newton cannot be used); the next point is corrected on
+    /// the hyperplane orthogonal to the tangent at distance options.ds. No events are detected
+    /// on that first segment.
     ContinuationIterator(ContinuationProblem problem, ContinuationOptions options,
                          const Vector& initial_tangent);
     ~ContinuationIterator();

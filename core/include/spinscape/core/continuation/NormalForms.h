@@ -32,7 +32,9 @@ struct HopfNormalForm {
     /// First Lyapunov coefficient l1 = Re c1 / omega (Kuznetsov eq. 3.20):
     /// l1 = 1/(2 omega) Re[<p, C(q,q,qbar)> - 2 <p, B(q, F^-1 B(q,qbar))>
     ///                      + <p, B(qbar, (2 i omega - F)^-1 B(q,q))>].
-    /// For z' = (mu + i) z + c z|z|^2, l1 = Re c. Negative: supercritical.
+    /// q is normalised <q, q> = 1 (as MatCont), so for x' + i y' = (mu + i omega) z + c z|z|^2
+    /// with z = x + i y, l1 = 2 Re c / omega; only the sign is invariant. Negative:
+    /// supercritical (stable cycle), positive: subcritical.
     double lyapunov = std::numeric_limits<double>::quiet_NaN();
     Eigen::VectorXcd q;  ///< F q = i omega q, |q| = 1
     Eigen::VectorXcd p;  ///< F^T p = -i omega p, <p, q> = conj(p)^T q = 1

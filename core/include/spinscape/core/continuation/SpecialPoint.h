@@ -35,16 +35,22 @@ struct SpecialPoint {
     Eigen::VectorXcd eigenvalues;  ///< of F at the point
     Stability stability;           ///< label of the point itself (often marginal)
     /// Values of the (first) free parameter at the two branch points it was found between;
-    /// the located parameter lies in [min, max] of these.
+    /// except for LP the located parameter lies in [min, max] of these.
     std::array<double, 2> bracket{std::numeric_limits<double>::quiet_NaN(),
                                   std::numeric_limits<double>::quiet_NaN()};
     std::array<std::size_t, 2> bracket_indices{0, 0};  ///< the two point indices
+    /// Signed scaled arclength of the two bracketing points and of the located point; the
+    /// located arclength always lies inside this bracket. (At an LP the parameter itself is an
+    /// extremum and lies beyond both bracket parameters, on the same side.)
+    std::array<double, 2> bracket_arclength{std::numeric_limits<double>::quiet_NaN(),
+                                            std::numeric_limits<double>::quiet_NaN()};
+    double arclength = std::numeric_limits<double>::quiet_NaN();
     bool converged = false;  ///< located to tolerance (false: detected only, or failed)
     double test_value = std::numeric_limits<double>::quiet_NaN();  ///< test function there
     /// HB, GH: omega (rad/s) of the critical pair; NaN otherwise.
     double frequency = std::numeric_limits<double>::quiet_NaN();
-    /// HB: first Lyapunov coefficient l1 (< 0 supercritical, > 0 subcritical, Kuznetsov
-    /// eq. 3.20 scaled as in MatCont, l1 = Re c1 / omega); NaN otherwise.
+    /// HB: first Lyapunov coefficient l1 (< 0 supercritical, > 0 subcritical), Kuznetsov
+    /// eq. 3.20 with <q, q> = 1 as in MatCont (see HopfNormalForm); NaN otherwise.
     double lyapunov = std::numeric_limits<double>::quiet_NaN();
     /// LP: fold coefficient a = <w, B(v,v)>/2 with F v = 0, F^T w = 0, <w, v> = 1.
     double fold_coefficient = std::numeric_limits<double>::quiet_NaN();

@@ -40,4 +40,10 @@ private:
     Eigen::VectorXcd values_;
 };
 
+/// Hopf crossing test, continuous through a crossing: minus the distance of the nearest
+/// complex pair to the imaginary axis while the number of unstable pairs equals
+/// `unstable_pairs_before`, plus that distance once it differs; NaN without complex pairs.
+/// Real pairs (+k, -k) of a neutral saddle never change the count, so they never trigger it.
+double hopfCrossingTest(EigenvalueSolver& solver, const Matrix& F, int unstable_pairs_before);
+
 }  // namespace spinscape::core::continuation

@@ -1,0 +1,64 @@
+#include "spinscape/core/continuation/Stability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace spinscape::core::continuation {
+
+Stability classifyStability(const Eigen::VectorXcd& eigenvalues) {
+    Stability s;
+    int real_unstable = 0;
+    int complex_unstable_members = 0;  // both members of a pair are counted here
+    for (Eigen::Index i = 0; i < eigenvalues.size(); ++i) {
+        const std::complex<double> mu = eigenvalues[i];
+        if (!(mu.real() > 0.0)) continue;
+        const bool is_real = std::abs(mu.imag()) <= kRealEigenvalueTolerance * (1.0 + std::abs(mu));
+        if (is_real) {
+            ++real_unstable;
+        } else {
+            ++complex_unstable_members;
+        }
+    }
+    s.n_unstable_real = real_unstable;
+    s.n_unstable_complex = (complex_unstable_members + 1) / 2;
+    // BACTM ch. VI-B: U per real unstable root, L per unstable complex pair, U's first.
+    // (Built character by character: GCC 12's -Wrestrict misfires on string::append(n, c).)
+    s.label.clear();
+    for (int i = 0; i < s.n_unstable_real; ++i) s.label.push_back('U');
+    for (int i = 0; i < s.n_unstable_complex; ++i) s.label.push_back('L');
+    if (s.label.empty()) s.label.push_back('S');
+    return s;
+}
+
+EigenvalueSolver::EigenvalueSolver(Eigen::Index n) : solver_(n), values_(n) {}
+
+bool EigenvalueSolver::compute(const Matrix& F, bool with_eigenvectors) {
+    if (values_.size() != F.rows()) values_.resize(F.rows());
+    if (!F.allFinite()) {
+        values_.setConstant(std::complex<double>(std::numeric_limits<double>::quiet_NaN(), 0.0));
+        return false;
+    }
+    solver_.compute(F, with_eigenvectors);
+    if (solver_.info() != Eigen::Success) {
+        values_.setConstant(std::complex<double>(std::numeric_limits<double>::quiet_NaN(), 0.0));
+        return false;
+    }
+    values_ = solver_.eigenvalues();
+    return true;
+}
+
+double hopfCrossingTest(EigenvalueSolver& solver, const Matrix& F, int unstable_pairs_before) {
+    if (!solver.compute(F, false)) return std::numeric_limits<double>::quiet_NaN();
+    const Eigen::VectorXcd& mu = solver.eigenvalues();
+    double nearest = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < mu.size(); ++i) {
+        if (std::abs(mu[i].imag()) <= kRealEigenvalueTolerance * (1.0 + std::abs(mu[i]))) continue;
+        nearest = std::min(nearest, std::abs(mu[i].real()));
+    }
+    if (!std::isfinite(nearest)) return std::numeric_limits<double>::quiet_NaN();
+    const int count = classifyStability(mu).n_unstable_complex;
+    return count == unstable_pairs_before ? -nearest : nearest;
+}
+
+}  // namespace spinscape::core::continuation

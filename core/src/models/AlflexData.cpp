@@ -188,6 +188,7 @@ AlflexData parseAlflexData(const json& root, const std::string& file_label) {
     positive(d.rho_kgpm3, "/reference/rho/value");
     positive(d.g_mps2, "/g/value");
     if (!(d.Ix * d.Iz > d.Ixz * d.Ixz)) r.fail("/inertia/Ixz", "Ix Iz - Ixz^2 must be positive");
+    d.warnings = r.warnings();
     return d;
 }
 

@@ -110,6 +110,8 @@ private:
         std::vector<double> ss{1, -1, 1, -1, 1, -1, -1, 1, -1, 1, -1, 1};
         std::vector<double> ps = aircraftControlMirrorSigns();
         ps.push_back(1);
+        // Not with a spinning engine rotor (its gyroscopic moments break the mirror).
+        if (data_->mass.engine_momentum_kgm2ps != 0.0) return;
         symmetries_ = {Symmetry{"lateral mirror", Eigen::Map<Vector>(ss.data(), ss.size()),
                                 Eigen::Map<Vector>(ps.data(), ps.size())}};
     }

@@ -158,7 +158,10 @@ void WindAxisModel<Order>::buildVariables() {
     std::vector<double> ps = aircraftControlMirrorSigns();
     ps.push_back(1);                     // h
     if (Order != 6) ps.push_back(1);     // g or V
-    this->symmetries_ = {Symmetry{"lateral mirror", Eigen::Map<Vector>(ss.data(), ss.size()),
+    // The lateral mirror holds for Ixz != 0 but not with a spinning engine rotor: its
+    // gyroscopic moments (-r h_e, +q h_e) change sign under the mirror.
+    if (data_->mass.engine_momentum_kgm2ps == 0.0)
+        this->symmetries_ = {Symmetry{"lateral mirror", Eigen::Map<Vector>(ss.data(), ss.size()),
                                   Eigen::Map<Vector>(ps.data(), ps.size())}};
 }
 

@@ -201,6 +201,14 @@ std::vector<FoundEquilibrium> multiStartEquilibria(const DynamicalSystem& system
                                                           box[static_cast<size_t>(i)].second)(rng);
         TrimResult r = trim(system, x, p, spec, to);
         if (!(r.residual_norm < to.tolerance)) continue;
+        if (!o.keep_out_of_range) {
+            bool inside = true;
+            for (Eigen::Index i = 0; i < n; ++i) {
+                const Variable& v = system.states()[static_cast<size_t>(i)];
+                inside = inside && r.x[i] >= v.lower && r.x[i] <= v.upper;
+            }
+            if (!inside) continue;
+        }
         bool merged = false;
         for (auto& f : found) {
             if (same(f.result.x, r.x, o.merge_tolerance)) { ++f.hits; merged = true; break; }

@@ -17,6 +17,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "spinscape/core/DynamicalSystem.h"
 
@@ -39,6 +40,8 @@ struct AlflexData {
     /// Parameter ranges (rad) offered to continuation and trim.
     double delta_e_min = -kPi, delta_e_max = kPi, delta_a_min = -kPi, delta_a_max = kPi;
     double delta_r_min = -kPi, delta_r_max = kPi;
+    /// Unknown keys met while loading ("alflex.json: /colour: unknown key ..."); not errors.
+    std::vector<std::string> warnings;
 
     /// Table 1: C_z_alpha = -CL_a cos a0 + CL sin a0 - CD_a sin a0 - CD cos a0.
     double Cz_alpha() const;

@@ -58,6 +58,9 @@ struct MultiStartOptions {
     std::vector<std::pair<double, double>> box;
     double merge_tolerance = 1e-6;  ///< |dx_i| / max(1, |x_i|) below which two are one
     bool merge_mirrors = true;      ///< treat S x as the same solution when P p = p
+    /// Keep equilibria with a state outside its declared range (e.g. alpha = 185 deg of a
+    /// small-angle model); dropped by default.
+    bool keep_out_of_range = false;
 };
 
 /// One distinct equilibrium found by multiStartEquilibria.

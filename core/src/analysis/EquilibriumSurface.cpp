@@ -132,6 +132,21 @@ std::vector<std::pair<std::size_t, std::size_t>> mutualNearest(std::size_t na, s
     return pairs;
 }
 
+/// Sum of distances of a and b resampled at equal whole-branch fractions.
+double pairedDistance(const Polyline& a, const Polyline& b) {
+    const std::vector<Vector> sa = resample(a), sb = resample(b);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < sa.size(); ++k) sum += (sa[k] - sb[k]).norm();
+    return sum;
+}
+
+/// The polyline walked the other way (its vertex indices too).
+void reversePolyline(Polyline& p, std::vector<std::uint32_t>& vertices) {
+    std::reverse(p.order.begin(), p.order.end());
+    std::reverse(p.coords.begin(), p.coords.end());
+    std::reverse(vertices.begin(), vertices.end());
+}
+
 void zipper(const std::vector<std::uint32_t>& A, const std::vector<double>& ta,
             const std::vector<std::uint32_t>& B, const std::vector<double>& tb,
             std::vector<std::array<std::uint32_t, 3>>& triangles) {
@@ -193,12 +208,22 @@ void assembleSurface(EquilibriumSurface& s, const Vector& scale, double p1_scale
         });
         for (const auto& [i, j] : pairs) {
             const Polyline& a = lines[ra[i]];
-            const Polyline& b = lines[rb[j]];
+            Polyline b = lines[rb[j]];
+            std::vector<std::uint32_t> vb = vidx[rb[j]];
+            // Orientation by the end parameters is ambiguous on a folded branch (either end
+            // may have the smaller parameter 1): walk b the way that runs alongside a.
+            Polyline b_reversed = b;
+            std::vector<std::uint32_t> vb_reversed = vb;
+            reversePolyline(b_reversed, vb_reversed);
+            if (pairedDistance(a, b_reversed) < pairedDistance(a, b)) {
+                b = std::move(b_reversed);
+                vb = std::move(vb_reversed);
+            }
             // Fold-aware fractions only when the fold counts agree (see header).
             const bool folds_match = a.turning_points == b.turning_points;
             const auto ta = fractions(a.coords, folds_match ? turningPoints(a.coords) : std::vector<std::size_t>{});
             const auto tb = fractions(b.coords, folds_match ? turningPoints(b.coords) : std::vector<std::size_t>{});
-            zipper(vidx[ra[i]], ta, vidx[rb[j]], tb, s.triangles);
+            zipper(vidx[ra[i]], ta, vb, tb, s.triangles);
         }
     }
 }

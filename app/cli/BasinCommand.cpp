@@ -1,0 +1,222 @@
+// spinscape basin: basins of attraction over a 2-D slice of initial states and/or
+// parameters, in parallel; a job file can be split into chunks that run anywhere.
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <iostream>
+#include <thread>
+
+#include "cli/Command.h"
+#include "cli/ModelOptions.h"
+#include "spinscape/core/Error.h"
+#include "spinscape/core/io/AtomicFile.h"
+#include "spinscape/core/models/ModelRegistry.h"
+#include "spinscape/core/simulation/Basin.h"
+#include "spinscape/core/simulation/JsonCursor.h"
+#include "spinscape/core/simulation/ModelContext.h"
+#include "spinscape/core/trim/TrimConditions.h"
+
+namespace spinscape::app {
+namespace {
+
+using core::InputError;
+
+const char* kHelp = R"(Usage: spinscape basin --model NAME|FILE --x NAME=LO:HI:N --y NAME=LO:HI:N [options]
+       spinscape basin --job JOB.json [--output FILE] [--json FILE]
+
+Runs one simulation per grid node of a 2-D slice (each axis a state's initial value or a
+parameter, display units) and labels the cell with where the run settles: one of the known
+equilibria, another equilibrium, a limit cycle, divergent, non_finite or unsettled.
+
+Model:
+%MODEL%
+Grid and runs:
+  --x NAME=LO:HI:N       first axis: N nodes from LO to HI inclusive
+  --y NAME=LO:HI:N       second axis
+  --duration S           simulated time per cell [s] (default 30)
+  --integrator M, --dt S rk4 (default, dt 0.01) or dp54
+  --equilibrium LABEL:NAME=V,NAME=V,...
+                         a known equilibrium (states in display units, unnamed states from
+                         the base state); repeatable
+  --find-equilibria N    add the equilibria found by N multi-start Newton solves at the base
+                         parameters (labelled eq0, eq1, ...)
+  --distance-tol D       final state within D (display units) of an equilibrium (default 0.5)
+  --threads N            worker threads (default all cores)
+Jobs and chunks:
+  --job FILE             run a job file (written by --write-job) instead of the options
+  --write-job FILE       write the job as JSON and exit
+  --chunks NXxNY         with --write-job: write NX*NY chunk job files FILE.0.json, ...
+  --merge FILE,FILE,...  merge chunk result JSON files (with --json/--output)
+Output:
+  --output FILE          CSV, one row per cell (i, j, axis values, label, ...)
+  --json FILE            JSON grid result (labels, cells, job)
+)";
+
+core::BasinAxis parseAxis(const std::string& text, const std::string& option) {
+    const auto eq = text.find('=');
+    const auto c2 = text.rfind(':');
+    if (eq == std::string::npos || c2 == std::string::npos || c2 < eq)
+        throw InputError(option + ": '" + text + "' is not NAME=LO:HI:N");
+    core::BasinAxis a;
+    a.name = text.substr(0, eq);
+    const auto [lo, hi] = parseRange(text.substr(eq + 1, c2 - eq - 1), option);
+    a.lo = lo;
+    a.hi = hi;
+    const double n = parseNumber(text.substr(c2 + 1), option);
+    if (n < 1 || n > 100000 || n != std::floor(n)) throw InputError(option + ": N must be 1..100000");
+    a.count = static_cast<int>(n);
+    return a;
+}
+
+core::KnownEquilibrium parseEquilibrium(const std::string& text, const core::DynamicalSystem& s,
+                                        const core::Vector& base) {
+    const auto colon = text.find(':');
+    if (colon == std::string::npos) throw InputError("--equilibrium: '" + text + "' is not LABEL:NAME=V,...");
+    core::KnownEquilibrium e{text.substr(0, colon), base};
+    std::stringstream list(text.substr(colon + 1));
+    std::string item;
+    core::Vector p = core::Vector::Zero(s.parameterCount());
+    while (std::getline(list, item, ','))
+        if (!item.empty()) applyAssignment(s, item, "--equilibrium", false, e.x, p);
+    return e;
+}
+
+std::vector<OptionSpec> basinSpecs() {
+    auto specs = modelOptionSpecs();
+    for (const char* o : {"x", "y", "duration", "integrator", "dt", "find-equilibria", "distance-tol",
+                          "threads", "job", "write-job", "chunks", "merge", "output", "json"})
+        specs.push_back({o});
+    specs.push_back({"equilibrium", true, true});
+    return specs;
+}
+
+void writeOutputs(const Arguments& a, const core::BasinResult& r, const core::DynamicalSystem& s) {
+    if (auto f = a.value("output")) core::writeBasinCsv(*f, r, s);
+    if (auto f = a.value("json")) core::writeFileAtomically(*f, core::toJson(r, s).dump(1) + "\n");
+    std::vector<size_t> counts(r.labels.size(), 0);
+    for (const auto& c : r.cells)
+        if (c.label >= 0) ++counts[static_cast<size_t>(c.label)];
+    std::cout << "cells: " << r.computedCount() << " of " << r.cells.size() << " in " << r.seconds
+              << " s" << (r.cancelled ? " (cancelled)" : "") << "\n";
+    for (size_t k = 0; k < counts.size(); ++k)
+        if (counts[k]) std::cout << "  " << r.labels[k] << ": " << counts[k] << "\n";
+}
+
+core::BasinJob jobFromOptions(const Arguments& a, const ModelSelection& m) {
+    core::BasinJob job;
+    job.model = m.model;
+    job.formulation = m.formulation;
+    job.x0 = m.state;
+    job.parameters = m.parameters;
+    job.x_axis = parseAxis(a.required("x"), "--x");
+    job.y_axis = parseAxis(a.required("y"), "--y");
+    job.duration = a.number("duration", 30.0);
+    if (auto i = a.value("integrator")) job.integrator.kind = core::parseIntegratorKind(*i, "--integrator");
+    job.integrator.dt = a.number("dt", 0.01);
+    job.classifier.distance_tol = a.number("distance-tol", job.classifier.distance_tol);
+    for (const auto& text : a.values("equilibrium"))
+        job.classifier.equilibria.push_back(parseEquilibrium(text, *m.system, m.state));
+    if (a.has("find-equilibria")) {
+        core::MultiStartOptions o;
+        o.starts = a.integer("find-equilibria", 64);
+        int k = 0;
+        for (const auto& f : core::multiStartEquilibria(*m.system, m.parameters, o))
+            job.classifier.equilibria.push_back({"eq" + std::to_string(k++), f.result.x});
+    }
+    job.validate(*m.system);
+    return job;
+}
+
+/// Merges chunk results (JSON written by --json) into one grid.
+int mergeResults(const Arguments& a) {
+    std::stringstream list(a.required("merge"));
+    std::string file;
+    std::shared_ptr<const core::DynamicalSystem> system;
+    core::BasinResult merged;
+    bool first = true;
+    while (std::getline(list, file, ',')) {
+        const auto j = core::readJsonFile(file);
+        const core::JsonCursor root(j, file);
+        const core::JsonCursor job_json = root.child("job");
+        if (!system)
+            system = core::loadModel(job_json.string("model", ""), job_json.string("formulation", ""));
+        core::BasinResult r;
+        r.job = core::basinJobFromJson(job_json.value(), file, *system);
+        r.labels = j.value("labels", std::vector<std::string>{});
+        const core::JsonCursor cells = root.child("cells");
+        r.cells.resize(cells.size());
+        for (size_t k = 0; k < cells.size(); ++k)
+            r.cells[k].label = static_cast<int>(cells.at(k).number());
+        r.seconds = root.number("seconds", 0.0);
+        if (first) {
+            merged = r;
+            merged.job.i_begin = merged.job.j_begin = 0;
+            merged.job.i_end = merged.job.j_end = -1;
+            first = false;
+        } else {
+            merged.merge(r);
+        }
+    }
+    writeOutputs(a, merged, *system);
+    return 0;
+}
+
+int runBasinCommand(const std::vector<std::string>& args) {
+    const Arguments a(args, basinSpecs(), "basin");
+    if (a.has("merge")) return mergeResults(a);
+    for (const char* o : {"output", "json", "write-job"})
+        if (auto f = a.value(o)) core::checkWritable(*f);
+    std::shared_ptr<const core::DynamicalSystem> system;
+    core::BasinJob job;
+    if (auto file = a.value("job")) {
+        const auto j = core::readJsonFile(*file);
+        const std::string model = j.value("model", "");
+        if (model.empty()) throw InputError(*file + ": /model: missing");
+        system = core::loadModel(model, j.value("formulation", ""));
+        job = core::basinJobFromJson(j, *file, *system);
+    } else {
+        const ModelSelection m = selectModel(a);
+        system = m.system;
+        job = jobFromOptions(a, m);
+    }
+    if (auto out = a.value("write-job")) {
+        if (auto c = a.value("chunks")) {
+            const auto [nx, ny] = parseSize(*c, "--chunks");
+            const auto chunks = job.split(nx, ny);
+            for (size_t k = 0; k < chunks.size(); ++k)
+                core::writeFileAtomically(*out + "." + std::to_string(k) + ".json",
+                                          core::toJson(chunks[k], *system).dump(1) + "\n");
+            std::cout << "wrote " << chunks.size() << " chunk jobs " << *out << ".N.json\n";
+        } else {
+            core::writeFileAtomically(*out, core::toJson(job, *system).dump(1) + "\n");
+        }
+        return 0;
+    }
+    const core::ModelContext ctx = core::modelContext(*system, job.model);
+    (void)ctx;  // basin runs use no derived energies; the classifier works on the states
+    size_t last_percent = 101;
+    auto progress = [&](size_t done, size_t total) {
+        const size_t percent = 100 * done / total;
+        if (percent != last_percent && percent % 10 == 0) {
+            std::cerr << "basin: " << percent << "% (" << done << "/" << total << ")\n";
+            last_percent = percent;
+        }
+    };
+    const core::BasinResult result = core::runBasin(*system, job, a.integer("threads", 0), progress);
+    writeOutputs(a, result, *system);
+    return result.cancelled ? 1 : 0;
+}
+
+}  // namespace
+
+static RegisterCommand registerBasin(
+    {"basin", "basins of attraction over a 2-D slice of initial states or parameters",
+     [] {
+         std::string h = kHelp;
+         h.replace(h.find("%MODEL%\n"), 8, kModelOptionsHelp);
+         return h;
+     }(),
+     runBasinCommand});
+
+}  // namespace spinscape::app

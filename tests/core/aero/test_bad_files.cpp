@@ -46,6 +46,19 @@ protected:
         std::ofstream out(dir_ / file);
         for (const auto& l : lines) out << l << "\n";
     }
+    /// The line with its first cell replaced (via a stream: GCC 12 at -O3 warns falsely
+    /// about string concatenation here, -Werror=restrict).
+    static std::string withFirstCell(const std::string& line, const std::string& cell) {
+        std::ostringstream o;
+        o << cell << line.substr(line.find(','));
+        return o.str();
+    }
+    /// The line with its cells after the first replaced by one value.
+    static std::string withValue(const std::string& line, const std::string& value) {
+        std::ostringstream o;
+        o << line.substr(0, line.find(',')) << ',' << value;
+        return o.str();
+    }
     std::string line(const std::string& file, int n) {
         std::ifstream in(dir_ / file);
         std::string l;
@@ -94,7 +107,7 @@ TEST_F(BadFiles, MissingCoefficient) {
 TEST_F(BadFiles, NonMonotonicAxis) {
     // Cx.csv line 4 is alpha = 0; make it 7 so it exceeds the next node (5).
     const std::string l = line("Cx.csv", 4);
-    setLine("Cx.csv", 4, "7" + l.substr(l.find(',')));
+    setLine("Cx.csv", 4, withFirstCell(l, "7"));
     EXPECT_ERROR_HAS(loadError(), "Cx.csv: line 5", "axis alpha is not strictly increasing", "/aerodynamics/tables/Cx");
     // In a matrix file the column nodes are on the header line.
     std::string h = line("Cn_alpha_beta.csv", 1);
@@ -106,7 +119,7 @@ TEST_F(BadFiles, NonMonotonicAxis) {
 
 TEST_F(BadFiles, NonUniformAxisWhenDeclaredUniform) {
     const std::string l = line("Cz.csv", 6);  // alpha = 15
-    setLine("Cz.csv", 6, "14" + l.substr(l.find(',')));
+    setLine("Cz.csv", 6, withFirstCell(l, "14"));
     EXPECT_ERROR_HAS(loadError(), "Cz.csv: line 6", "axis alpha is not uniform", "uniform_axes");
     // Non-uniform axes are allowed when uniformity is not declared.
     doc_["aerodynamics"]["uniform_axes"] = false;
@@ -135,11 +148,11 @@ TEST_F(BadFiles, WrongDimensions) {
 
 TEST_F(BadFiles, NanInfinityAndNonNumbers) {
     const std::string l = line("Cyp.csv", 3);
-    setLine("Cyp.csv", 3, l.substr(0, l.find(',')) + ",nan");
+    setLine("Cyp.csv", 3, withValue(l, "nan"));
     EXPECT_ERROR_HAS(loadError(), "Cyp.csv: line 3", "'nan' is not a finite number");
-    setLine("Cyp.csv", 3, l.substr(0, l.find(',')) + ",inf");
+    setLine("Cyp.csv", 3, withValue(l, "inf"));
     EXPECT_ERROR_HAS(loadError(), "Cyp.csv: line 3", "'inf' is not a finite number");
-    setLine("Cyp.csv", 3, l.substr(0, l.find(',')) + ",0.12x");
+    setLine("Cyp.csv", 3, withValue(l, "0.12x"));
     EXPECT_ERROR_HAS(loadError(), "Cyp.csv: line 3", "'0.12x' is not a number");
     setLine("Cyp.csv", 3, l);
     doc_["mass"]["Ix"] = "50000";

@@ -67,10 +67,16 @@ TEST(DirectionalStability, CnBetaDynChangesSignBetween25And35Deg) {
             text += b;
             if (s.alpha_rad > 25 * kDeg && s.alpha_rad < 35 * kDeg && s.direction < 0) ++in_range;
         }
-        text += "; Cn_beta at";
-        for (const auto& s : cnb) text += " " + std::to_string(s.alpha_rad * kDegPerRad).substr(0, 5);
-        text += "; LCDP at";
-        for (const auto& s : lcdp) text += " " + std::to_string(s.alpha_rad * kDegPerRad).substr(0, 5);
+        auto append = [&text](const char* title, const std::vector<StabilitySignChange>& list) {
+            text += title;
+            for (const auto& s : list) {
+                char b[32];
+                std::snprintf(b, sizeof b, " %.2f", s.alpha_rad * kDegPerRad);
+                text += b;
+            }
+        };
+        append("; Cn_beta at", cnb);
+        append("; LCDP at", lcdp);
         std::printf("%s\n", text.c_str());
         RecordProperty(c.label, text);
         EXPECT_EQ(in_range, 1) << text;

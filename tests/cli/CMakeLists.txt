@@ -1,0 +1,21 @@
+# cli tests: run the real `spinscape` binary as a user would, headless (DISPLAY unset).
+# Every tests/cli/*.cpp joins the one program spinscape_cli_tests, so other commands' tests
+# are added by dropping a file here. Helpers: ProcessRunner.h (run and capture), and the
+# SPINSCAPE_EXE define (absolute path of the built binary).
+file(GLOB cli_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(spinscape_cli_tests ${cli_test_sources})
+target_include_directories(spinscape_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# render is linked only for readPng (decoding check of written files); the shim keeps any
+# rendering helper usable here too.
+target_link_libraries(spinscape_cli_tests PRIVATE
+  spinscape::render spinscape::render_glx_shim spinscape::core
+  GTest::gtest GTest::gtest_main spinscape_warnings)
+set_target_properties(spinscape_cli_tests PROPERTIES ENABLE_EXPORTS ON)
+target_compile_definitions(spinscape_cli_tests PRIVATE
+  SPINSCAPE_EXE="$<TARGET_FILE:spinscape>"
+  SPINSCAPE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/.."
+  SPINSCAPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(spinscape_cli_tests spinscape)
+gtest_discover_tests(spinscape_cli_tests
+  PROPERTIES LABELS cli ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
+  DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,21 @@
+# gui tests (label gui):
+#  - widget tests on Qt's offscreen platform (no X needed): image conversion, camera
+#    control from synthetic mouse events, re-rendering, the plot panel;
+#  - a smoke test that starts the real `spinscape gui` under `xvfb-run -a`, grabs the main
+#    window to a PNG and checks it is not blank. A missing xvfb-run is a failure
+#    (scripts/install-deps.sh installs xvfb and xauth).
+find_package(Qt6 REQUIRED COMPONENTS Widgets Test)
+file(GLOB gui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(spinscape_gui_tests ${gui_test_sources})
+target_include_directories(spinscape_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli)
+target_link_libraries(spinscape_gui_tests PRIVATE
+  spinscape::widgets spinscape::render spinscape::render_glx_shim Qt6::Test
+  GTest::gtest spinscape_warnings)
+set_target_properties(spinscape_gui_tests PROPERTIES ENABLE_EXPORTS ON)
+target_compile_definitions(spinscape_gui_tests PRIVATE
+  SPINSCAPE_EXE="$<TARGET_FILE:spinscape>"
+  SPINSCAPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(spinscape_gui_tests spinscape)
+gtest_discover_tests(spinscape_gui_tests
+  PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 180
+  DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,9 @@
+# bench_render: headless render time of the aircraft scene and orbit frame rate at 800x600.
+# Lives here, not in tests/bench (whose programs link only core), because it needs render
+# and the GLX shim.  Run: <build>/tests/render/bench/bench_render
+find_package(benchmark REQUIRED)
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE
+  spinscape::render spinscape::render_glx_shim benchmark::benchmark benchmark::benchmark_main
+  spinscape_warnings)
+set_target_properties(bench_render PROPERTIES ENABLE_EXPORTS ON)

@@ -12,7 +12,8 @@ namespace {
 using namespace spinscape::core;
 
 std::filesystem::path normalForm(const std::string& name) {
-    return std::filesystem::path(SPINSCAPE_RESOURCE_DIR) / "models" / "normal_forms" / (name + ".json");
+    return std::filesystem::path(SPINSCAPE_RESOURCE_DIR) / "models" / "normal_forms" /
+           (name + ".json");
 }
 
 std::unique_ptr<EquationModel> load(const std::string& name, bool explicit_jacobian) {

@@ -4,6 +4,7 @@
 #include <muParser.h>
 
 #include <cmath>
+#include <locale>
 #include <sstream>
 
 #include "spinscape/core/Error.h"
@@ -19,6 +20,7 @@ constexpr double kSymmetryTolerance = 1e-10;  // relative; mirrored f agree to r
 
 std::string formatNumber(double v) {
     std::ostringstream out;
+    out.imbue(std::locale::classic());  // messages read the same under any global locale
     out.precision(10);
     out << v;
     return out.str();
@@ -27,7 +29,8 @@ std::string formatNumber(double v) {
 std::string describePoint(const EquationSpec& spec, const Vector& x, const Vector& p) {
     std::string text;
     for (Eigen::Index i = 0; i < x.size(); ++i) {
-        text += (text.empty() ? "" : ", ") + spec.states[static_cast<std::size_t>(i)].name + "=" + formatNumber(x[i]);
+        text += (text.empty() ? "" : ", ") + spec.states[static_cast<std::size_t>(i)].name + "=" +
+                formatNumber(x[i]);
     }
     for (Eigen::Index k = 0; k < p.size(); ++k) {
         text += ", " + spec.parameters[static_cast<std::size_t>(k)].name + "=" + formatNumber(p[k]);
@@ -44,27 +47,31 @@ double drawBetween(const Variable& v, std::mt19937_64& rng) {
 }
 
 // Compares one explicit Jacobian block with differences at the loaded point.
-void compareBlock(const Matrix& exact, const Matrix& differenced, const std::vector<NamedExpression>& block,
-                  const std::vector<Variable>& columns, const EquationSpec& spec, const std::string& block_path,
+void compareBlock(const Matrix& exact, const Matrix& differenced,
+                  const std::vector<NamedExpression>& block, const std::vector<Variable>& columns,
+                  const EquationSpec& spec, const std::string& block_path,
                   const std::string& where) {
     for (Eigen::Index i = 0; i < exact.rows(); ++i) {
-        const double scale = 1.0 + std::max(exact.row(i).cwiseAbs().maxCoeff(), differenced.row(i).cwiseAbs().maxCoeff());
+        const double scale = 1.0 + std::max(exact.row(i).cwiseAbs().maxCoeff(),
+                                            differenced.row(i).cwiseAbs().maxCoeff());
         for (Eigen::Index j = 0; j < exact.cols(); ++j) {
             if (std::abs(exact(i, j) - differenced(i, j)) <= kJacobianTolerance * scale) continue;
             const auto& entry = block[static_cast<std::size_t>(i * exact.cols() + j)];
             const std::string row = spec.states[static_cast<std::size_t>(i)].name;
             const std::string col = columns[static_cast<std::size_t>(j)].name;
-            const std::string what = entry.expr.empty()
-                ? block_path + "/" + row + ": entry for '" + col + "' is omitted (taken as 0)"
-                : entry.path + ": '" + entry.expr + "' gives " + formatNumber(exact(i, j));
+            const std::string what =
+                entry.expr.empty()
+                    ? block_path + "/" + row + ": entry for '" + col + "' is omitted (taken as 0)"
+                    : entry.path + ": '" + entry.expr + "' gives " + formatNumber(exact(i, j));
             throw InputError(spec.source + ": " + what + " but d(" + row + ")/d(" + col +
-                             ") by differences is " + formatNumber(differenced(i, j)) + " at " + where);
+                             ") by differences is " + formatNumber(differenced(i, j)) + " at " +
+                             where);
         }
     }
 }
 
-void checkSymmetry(const Symmetry& s, EquationEvaluator& ev, const EquationSpec& spec, const Vector& x,
-                   const Vector& p, const Vector& f) {
+void checkSymmetry(const Symmetry& s, EquationEvaluator& ev, const EquationSpec& spec,
+                   const Vector& x, const Vector& p, const Vector& f) {
     const Vector xs = s.applyToState(x);
     const Vector ps = s.applyToParameters(p);
     Vector fs(f.size());
@@ -74,9 +81,11 @@ void checkSymmetry(const Symmetry& s, EquationEvaluator& ev, const EquationSpec&
     const double scale = 1.0 + f.cwiseAbs().maxCoeff();
     for (Eigen::Index i = 0; i < f.size(); ++i) {
         if (std::abs(fs[i] - expected[i]) <= kSymmetryTolerance * scale) continue;
-        throw InputError(spec.source + ": /symmetries: symmetry '" + s.name + "' does not hold: at " +
-                         describePoint(spec, x, p) + " the mirrored rhs of '" + spec.states[static_cast<std::size_t>(i)].name +
-                         "' is " + formatNumber(fs[i]) + " but the sign-mapped rhs is " + formatNumber(expected[i]));
+        throw InputError(spec.source + ": /symmetries: symmetry '" + s.name +
+                         "' does not hold: at " + describePoint(spec, x, p) +
+                         " the mirrored rhs of '" + spec.states[static_cast<std::size_t>(i)].name +
+                         "' is " + formatNumber(fs[i]) + " but the sign-mapped rhs is " +
+                         formatNumber(expected[i]));
     }
 }
 
@@ -85,19 +94,23 @@ void checkSymmetry(const Symmetry& s, EquationEvaluator& ev, const EquationSpec&
 std::pair<Vector, Vector> sampleEquationPoint(const EquationSpec& spec, std::mt19937_64& rng) {
     Vector x(static_cast<Eigen::Index>(spec.states.size()));
     Vector p(static_cast<Eigen::Index>(spec.parameters.size()));
-    for (Eigen::Index i = 0; i < x.size(); ++i) x[i] = drawBetween(spec.states[static_cast<std::size_t>(i)], rng);
-    for (Eigen::Index k = 0; k < p.size(); ++k) p[k] = drawBetween(spec.parameters[static_cast<std::size_t>(k)], rng);
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+        x[i] = drawBetween(spec.states[static_cast<std::size_t>(i)], rng);
+    for (Eigen::Index k = 0; k < p.size(); ++k)
+        p[k] = drawBetween(spec.parameters[static_cast<std::size_t>(k)], rng);
     return {x, p};
 }
 
 void resolveConstantExpressions(std::vector<NamedExpression> pending,
-                                std::vector<std::pair<std::string, double>>& constants, const std::string& source) {
+                                std::vector<std::pair<std::string, double>>& constants,
+                                const std::string& source) {
     // nlohmann::json objects are sorted by key, so dependence order is found by passes.
     while (!pending.empty()) {
         bool progress = false;
         for (auto it = pending.begin(); it != pending.end();) {
             const std::string where = source + ": " + it->path;
-            if (findAssignment(it->expr) != std::string::npos) throw InputError(where + ": assignment '=' is not allowed");
+            if (findAssignment(it->expr) != std::string::npos)
+                throw InputError(where + ": assignment '=' is not allowed");
             mu::Parser parser;
             parser.DefineConst("pi", kPi);
             for (const auto& [name, value] : constants) parser.DefineConst(name, value);
@@ -107,19 +120,24 @@ void resolveConstantExpressions(std::vector<NamedExpression> pending,
                 value = parser.Eval();
             } catch (const mu::ParserError& err) {
                 const bool waits = err.GetCode() == mu::ecUNASSIGNABLE_TOKEN &&
-                    std::any_of(pending.begin(), pending.end(), [&](const auto& e) { return e.name == err.GetToken(); });
+                                   std::any_of(pending.begin(), pending.end(), [&](const auto& e) {
+                                       return e.name == err.GetToken();
+                                   });
                 if (waits) {
                     ++it;
                     continue;
                 }
-                throw InputError(where + ": " + (err.GetCode() == mu::ecUNASSIGNABLE_TOKEN
-                    ? "unknown symbol '" + err.GetToken() + "' in constant expression '" + it->expr +
-                      "' (constants may use numbers, pi and other constants)"
-                    : "syntax error in '" + it->expr + "': " + err.GetMsg()));
+                throw InputError(where + ": " +
+                                 (err.GetCode() == mu::ecUNASSIGNABLE_TOKEN
+                                      ? "unknown symbol '" + err.GetToken() +
+                                            "' in constant expression '" + it->expr +
+                                            "' (constants may use numbers, pi and other constants)"
+                                      : "syntax error in '" + it->expr + "': " + err.GetMsg()));
             }
             if (!std::isfinite(value)) {
-                throw InputError(where + ": constant '" + it->name + "' = '" + it->expr + "' evaluates to " +
-                                 formatNumber(value) + " (constants must be finite)");
+                throw InputError(where + ": constant '" + it->name + "' = '" + it->expr +
+                                 "' evaluates to " + formatNumber(value) +
+                                 " (constants must be finite)");
             }
             constants.emplace_back(it->name, value);
             it = pending.erase(it);
@@ -128,15 +146,16 @@ void resolveConstantExpressions(std::vector<NamedExpression> pending,
         if (!progress) {
             std::string names;
             for (const auto& e : pending) names += (names.empty() ? "" : ", ") + e.name;
-            throw InputError(source + ": " + pending.front().path + ": constants depend on each other in a cycle (" +
-                             names + ")");
+            throw InputError(source + ": " + pending.front().path +
+                             ": constants depend on each other in a cycle (" + names + ")");
         }
     }
 }
 
 void EquationEvaluator::checkDenominators(const EquationSpec& spec, std::mt19937_64& rng) {
     const std::size_t d = spec.definitions.size();
-    std::vector<std::pair<const NamedExpression*, std::size_t>> all;  // expression, visible definitions
+    std::vector<std::pair<const NamedExpression*, std::size_t>>
+        all;  // expression, visible definitions
     for (std::size_t i = 0; i < d; ++i) all.emplace_back(&spec.definitions[i], i);
     for (const auto& e : spec.rhs) all.emplace_back(&e, d);
     for (const auto& e : spec.output_expressions) all.emplace_back(&e, d);
@@ -156,8 +175,8 @@ void EquationEvaluator::checkDenominators(const EquationSpec& spec, std::mt19937
             const std::string where = spec.source + ": " + e->path + ": ";
             if (parser->GetUsedVar().empty()) {
                 if (parser->Eval() == 0.0) {
-                    throw InputError(where + "division by a constant zero: the denominator '" + text + "' of '" +
-                                     e->expr + "' is 0");
+                    throw InputError(where + "division by a constant zero: the denominator '" +
+                                     text + "' of '" + e->expr + "' is 0");
                 }
                 continue;
             }
@@ -168,8 +187,8 @@ void EquationEvaluator::checkDenominators(const EquationSpec& spec, std::mt19937
                 always_zero = parser->Eval() == 0.0;
             }
             if (always_zero) {
-                throw InputError(where + "division by zero: the denominator '" + text + "' of '" + e->expr +
-                                 "' is 0 at every sampled point");
+                throw InputError(where + "division by zero: the denominator '" + text + "' of '" +
+                                 e->expr + "' is 0 at every sampled point");
             }
         }
     }
@@ -183,15 +202,19 @@ void verifyEquationClaims(EquationEvaluator& ev, EquationSpec& spec, std::mt1993
     for (int s = 0; s <= kSamplePoints; ++s) {
         Vector x(n), p(m);
         if (s == 0) {
-            for (Eigen::Index i = 0; i < n; ++i) x[i] = spec.states[static_cast<std::size_t>(i)].default_value;
-            for (Eigen::Index k = 0; k < m; ++k) p[k] = spec.parameters[static_cast<std::size_t>(k)].default_value;
+            for (Eigen::Index i = 0; i < n; ++i)
+                x[i] = spec.states[static_cast<std::size_t>(i)].default_value;
+            for (Eigen::Index k = 0; k < m; ++k)
+                p[k] = spec.parameters[static_cast<std::size_t>(k)].default_value;
         } else {
             std::tie(x, p) = sampleEquationPoint(spec, rng);
         }
         ev.setPoint(x, p);
         ev.rhs(f);
         if (!f.allFinite()) {
-            if (s == 0) spec.warnings.push_back(spec.source + ": the rhs is not finite at the default point");
+            if (s == 0)
+                spec.warnings.push_back(spec.source +
+                                        ": the rhs is not finite at the default point");
             continue;
         }
         const std::string where = describePoint(spec, x, p);
@@ -199,15 +222,17 @@ void verifyEquationClaims(EquationEvaluator& ev, EquationSpec& spec, std::mt1993
             ev.explicitStateJacobian(exact);
             ev.differencedStateJacobian(differenced);
             if (differenced.allFinite()) {
-                compareBlock(exact, differenced, *spec.jacobian_states, spec.states, spec, "/jacobian/states", where);
+                compareBlock(exact, differenced, *spec.jacobian_states, spec.states, spec,
+                             "/jacobian/states", where);
             }
         }
         if (ev.hasExplicitParameterJacobian() && m > 0) {
             ev.explicitParameterJacobian(exact_p);
-            for (Eigen::Index k = 0; k < m; ++k) ev.differencedParameterColumn(k, differenced_p.col(k));
+            for (Eigen::Index k = 0; k < m; ++k)
+                ev.differencedParameterColumn(k, differenced_p.col(k));
             if (differenced_p.allFinite()) {
-                compareBlock(exact_p, differenced_p, *spec.jacobian_parameters, spec.parameters, spec,
-                             "/jacobian/parameters", where);
+                compareBlock(exact_p, differenced_p, *spec.jacobian_parameters, spec.parameters,
+                             spec, "/jacobian/parameters", where);
             }
         }
         for (const Symmetry& sym : spec.symmetries) checkSymmetry(sym, ev, spec, x, p, f);

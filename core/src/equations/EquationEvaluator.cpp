@@ -42,7 +42,8 @@ std::string describeParserError(const mu::ParserError& err, const std::string& e
             return "definition '" + token + "' is used before it is defined in " + quoted +
                    " (definitions may use only earlier definitions)";
         }
-        return "unknown symbol '" + token + "'" + columnText(err) + " in " + quoted + " (" + allowed + ")";
+        return "unknown symbol '" + token + "'" + columnText(err) + " in " + quoted + " (" +
+               allowed + ")";
     }
     return "syntax error" + columnText(err) + " in " + quoted + ": " + stripPosition(err.GetMsg());
 }
@@ -52,10 +53,12 @@ void checkAssignment(const std::string& expr, const std::string& where) {
         throw InputError(where + ": assignment '=' at column " + std::to_string(pos + 1) + " in '" +
                          expr + "' is not allowed (use '==' to compare)");
     }
-    if (expr.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(where + ": empty expression");
+    if (expr.find_first_not_of(" \t\r\n") == std::string::npos)
+        throw InputError(where + ": empty expression");
 }
 
-void defineConstants(mu::Parser& parser, const std::vector<std::pair<std::string, double>>& constants) {
+void defineConstants(mu::Parser& parser,
+                     const std::vector<std::pair<std::string, double>>& constants) {
     parser.DefineConst("pi", kPi);
     for (const auto& [name, value] : constants) parser.DefineConst(name, value);
 }
@@ -89,8 +92,8 @@ EquationEvaluator::EquationEvaluator(const EquationSpec& spec)
                                   std::vector<Entry>& out) {
         for (std::size_t idx = 0; idx < block.size(); ++idx) {
             if (block[idx].expr.empty()) continue;  // omitted entry: exactly zero
-            out.push_back({static_cast<Eigen::Index>(idx / columns), static_cast<Eigen::Index>(idx % columns),
-                           compile(block[idx], d, spec)});
+            out.push_back({static_cast<Eigen::Index>(idx / columns),
+                           static_cast<Eigen::Index>(idx % columns), compile(block[idx], d, spec)});
         }
     };
     if (spec.jacobian_states) {
@@ -110,14 +113,16 @@ EquationEvaluator::EquationEvaluator(const EquationSpec& spec)
 
 EquationEvaluator::~EquationEvaluator() = default;
 
-std::unique_ptr<mu::Parser> EquationEvaluator::compile(const NamedExpression& e, std::size_t visible,
+std::unique_ptr<mu::Parser> EquationEvaluator::compile(const NamedExpression& e,
+                                                       std::size_t visible,
                                                        const EquationSpec& spec) {
     const std::string where = spec.source + ": " + e.path;
     checkAssignment(e.expr, where);
     auto parser = std::make_unique<mu::Parser>();
     defineConstants(*parser, spec.constants);
     for (std::size_t i = 0; i < n_; ++i) parser->DefineVar(spec.states[i].name, &values_[i]);
-    for (std::size_t k = 0; k < m_; ++k) parser->DefineVar(spec.parameters[k].name, &values_[n_ + k]);
+    for (std::size_t k = 0; k < m_; ++k)
+        parser->DefineVar(spec.parameters[k].name, &values_[n_ + k]);
     std::set<std::string> later;
     for (std::size_t i = 0; i < spec.definitions.size(); ++i) {
         if (i < visible) {
@@ -130,12 +135,14 @@ std::unique_ptr<mu::Parser> EquationEvaluator::compile(const NamedExpression& e,
         parser->SetExpr(e.expr);
         parser->Eval();  // compiles to bytecode now, so errors surface at load time
         if (parser->GetNumResults() != 1) {
-            throw InputError(where + ": '" + e.expr + "' gives " + std::to_string(parser->GetNumResults()) +
+            throw InputError(where + ": '" + e.expr + "' gives " +
+                             std::to_string(parser->GetNumResults()) +
                              " comma-separated values; an expression must give one");
         }
     } catch (const mu::ParserError& err) {
-        throw InputError(where + ": " + describeParserError(err, e.expr, later,
-                                                            "names: states, parameters, constants, definitions"));
+        throw InputError(where + ": " +
+                         describeParserError(err, e.expr, later,
+                                             "names: states, parameters, constants, definitions"));
     }
     return parser;
 }
@@ -160,7 +167,8 @@ void EquationEvaluator::rhs(VectorRef f) {
 }
 
 void EquationEvaluator::outputs(VectorRef y) {
-    for (std::size_t i = 0; i < outputs_.size(); ++i) y[static_cast<Eigen::Index>(i)] = outputs_[i]->Eval();
+    for (std::size_t i = 0; i < outputs_.size(); ++i)
+        y[static_cast<Eigen::Index>(i)] = outputs_[i]->Eval();
 }
 
 void EquationEvaluator::explicitStateJacobian(MatrixRef J) {
@@ -206,7 +214,8 @@ void EquationEvaluator::differencedColumn(std::size_t slot, double* column) {
 void EquationEvaluator::differencedStateJacobian(MatrixRef J) {
     for (std::size_t j = 0; j < n_; ++j) {
         differencedColumn(j, column_.data());
-        for (std::size_t i = 0; i < n_; ++i) J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = column_[i];
+        for (std::size_t i = 0; i < n_; ++i)
+            J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = column_[i];
     }
 }
 

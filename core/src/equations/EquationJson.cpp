@@ -32,7 +32,8 @@ nlohmann::json parseJsonDocument(std::string_view text, const std::string& sourc
     } catch (const nlohmann::json::exception& e) {
         // e.g. out_of_range.406 "number overflow parsing '1e400'": no position is reported.
         std::string what = e.what();
-        if (auto bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
+        if (auto bracket = what.find("] "); bracket != std::string::npos)
+            what = what.substr(bracket + 2);
         throw InputError(source + ": malformed JSON: " + what);
     }
 }
@@ -43,12 +44,19 @@ void JsonFieldReader::fail(const std::string& path, const std::string& problem) 
 
 std::string JsonFieldReader::describe(const nlohmann::json& value) {
     switch (value.type()) {
-        case nlohmann::json::value_t::object: return "an object";
-        case nlohmann::json::value_t::array: return "an array";
-        case nlohmann::json::value_t::string: return "a string";
-        case nlohmann::json::value_t::boolean: return "a boolean";
-        case nlohmann::json::value_t::null: return "null";
-        default: return value.is_number() ? "a number" : "a value of type " + std::string(value.type_name());
+        case nlohmann::json::value_t::object:
+            return "an object";
+        case nlohmann::json::value_t::array:
+            return "an array";
+        case nlohmann::json::value_t::string:
+            return "a string";
+        case nlohmann::json::value_t::boolean:
+            return "a boolean";
+        case nlohmann::json::value_t::null:
+            return "null";
+        default:
+            return value.is_number() ? "a number"
+                                     : "a value of type " + std::string(value.type_name());
     }
 }
 
@@ -80,20 +88,28 @@ double JsonFieldReader::number(const nlohmann::json& value, const std::string& p
 }
 
 void JsonFieldReader::checkIdentifier(const std::string& name, const std::string& path) const {
-    const auto is_start = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
-    const auto is_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    const auto is_start = [](char c) {
+        return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+    };
+    const auto is_char = [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+    };
     if (name.empty() || !is_start(name[0]) || !std::all_of(name.begin(), name.end(), is_char)) {
-        fail(path, "'" + name + "' is not a valid name (letters, digits and '_', not starting with a digit)");
+        fail(path,
+             "'" + name +
+                 "' is not a valid name (letters, digits and '_', not starting with a digit)");
     }
     if (isReservedExpressionName(name)) {
-        fail(path, "'" + name + "' clashes with a built-in function or constant of the expression language");
+        fail(path, "'" + name +
+                       "' clashes with a built-in function or constant of the expression language");
     }
 }
 
 void JsonFieldReader::warnUnknownKeys(const nlohmann::json& object, const std::string& path,
                                       std::initializer_list<const char*> known) const {
     for (const auto& [key, value] : object.items()) {
-        const bool is_known = std::any_of(known.begin(), known.end(), [&](const char* k) { return key == k; });
+        const bool is_known =
+            std::any_of(known.begin(), known.end(), [&](const char* k) { return key == k; });
         if (!is_known) {
             warnings_.push_back(source_ + ": " + (path.empty() ? "" : path) + "/" + key +
                                 ": unknown key ignored");

@@ -58,8 +58,9 @@ EquationModel::EquationModel(EquationSpec spec) : spec_(std::move(spec)), id_(ne
     first->checkDenominators(spec_, rng);
     verifyEquationClaims(*first, spec_, rng);
     ThreadCache& cache = thread_cache;
-    auto& slot = *std::min_element(cache.slots.begin(), cache.slots.end(),
-                                   [](const auto& a, const auto& b) { return a.last_use < b.last_use; });
+    auto& slot =
+        *std::min_element(cache.slots.begin(), cache.slots.end(),
+                          [](const auto& a, const auto& b) { return a.last_use < b.last_use; });
     slot.model_id = id_;
     slot.last_use = ++cache.clock;
     slot.evaluator = std::move(first);
@@ -91,8 +92,9 @@ EquationEvaluator& EquationModel::evaluator() const {
     }
     // First call on this thread (or evicted): compile a private copy. The spec was checked
     // at load, so compilation cannot fail here.
-    auto& slot = *std::min_element(cache.slots.begin(), cache.slots.end(),
-                                   [](const auto& a, const auto& b) { return a.last_use < b.last_use; });
+    auto& slot =
+        *std::min_element(cache.slots.begin(), cache.slots.end(),
+                          [](const auto& a, const auto& b) { return a.last_use < b.last_use; });
     slot.evaluator = std::make_unique<EquationEvaluator>(spec_);
     slot.model_id = id_;
     slot.last_use = ++cache.clock;
@@ -143,7 +145,8 @@ void EquationModel::evaluateOutputs(ConstVectorRef x, ConstVectorRef p, VectorRe
     ev.outputs(y);
 }
 
-std::unique_ptr<EquationModel> parseEquationModel(const nlohmann::json& document, const std::string& source_name) {
+std::unique_ptr<EquationModel> parseEquationModel(const nlohmann::json& document,
+                                                  const std::string& source_name) {
     return std::make_unique<EquationModel>(parseEquationSpec(document, source_name));
 }
 

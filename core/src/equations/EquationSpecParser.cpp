@@ -19,8 +19,9 @@ using nlohmann::json;
 constexpr int kFormatVersion = 1;
 
 class SpecReader {
-public:
-    SpecReader(const json& document, EquationSpec& spec) : doc_(document), spec_(spec), in_(spec.source, spec.warnings) {}
+  public:
+    SpecReader(const json& document, EquationSpec& spec)
+        : doc_(document), spec_(spec), in_(spec.source, spec.warnings) {}
 
     void read() {
         in_.requireObject(doc_, "");
@@ -35,19 +36,22 @@ public:
         if (doc_.contains("symmetries")) readSymmetries();
     }
 
-private:
+  private:
     void readHeader() {
-        in_.warnUnknownKeys(doc_, "", {"format", "version", "kind", "name", "description", "notes",
-                                       "references", "states", "parameters", "constants",
-                                       "definitions", "rhs", "outputs", "jacobian", "symmetries"});
+        in_.warnUnknownKeys(
+            doc_, "",
+            {"format", "version", "kind", "name", "description", "notes", "references", "states",
+             "parameters", "constants", "definitions", "rhs", "outputs", "jacobian", "symmetries"});
         const std::string format = in_.string(in_.member(doc_, "", "format"), "/format");
         if (format != "spinscape-model") {
             in_.fail("/format", "expected \"spinscape-model\", got \"" + format + "\"");
         }
         const json& version = in_.member(doc_, "", "version");
-        if (!version.is_number_integer()) in_.fail("/version", "expected an integer, got " + in_.describe(version));
+        if (!version.is_number_integer())
+            in_.fail("/version", "expected an integer, got " + in_.describe(version));
         if (version.get<long long>() != kFormatVersion) {
-            in_.fail("/version", "unsupported version " + version.dump() + " (this build reads version " +
+            in_.fail("/version", "unsupported version " + version.dump() +
+                                     " (this build reads version " +
                                      std::to_string(kFormatVersion) + ")");
         }
         const std::string kind = in_.string(in_.member(doc_, "", "kind"), "/kind");
@@ -56,37 +60,48 @@ private:
         }
         spec_.name = in_.string(in_.member(doc_, "", "name"), "/name");
         if (spec_.name.empty()) in_.fail("/name", "must not be empty");
-        if (doc_.contains("description")) spec_.description = in_.string(doc_["description"], "/description");
+        if (doc_.contains("description"))
+            spec_.description = in_.string(doc_["description"], "/description");
     }
 
     void declare(const std::string& name, const std::string& path) {
         in_.checkIdentifier(name, path);
         auto [it, inserted] = declared_.emplace(name, path);
-        if (!inserted) in_.fail(path, "duplicate name '" + name + "' (already declared at " + it->second + ")");
+        if (!inserted)
+            in_.fail(path,
+                     "duplicate name '" + name + "' (already declared at " + it->second + ")");
     }
 
     Variable readVariable(const json& entry, const std::string& path, bool is_state) {
         in_.requireObject(entry, path);
-        in_.warnUnknownKeys(entry, path, {"name", "unit", "display_unit", "display_per_internal",
-                                          "default", "min", "max", "description"});
+        in_.warnUnknownKeys(entry, path,
+                            {"name", "unit", "display_unit", "display_per_internal", "default",
+                             "min", "max", "description"});
         Variable v;
         v.name = in_.string(in_.member(entry, path, "name"), path + "/name");
         declare(v.name, path + "/name");
-        const std::string unit = entry.contains("unit") ? in_.string(entry["unit"], path + "/unit") : "1";
+        const std::string unit =
+            entry.contains("unit") ? in_.string(entry["unit"], path + "/unit") : "1";
         std::optional<std::string> display;
-        if (entry.contains("display_unit")) display = in_.string(entry["display_unit"], path + "/display_unit");
+        if (entry.contains("display_unit"))
+            display = in_.string(entry["display_unit"], path + "/display_unit");
         std::optional<double> factor;
         if (entry.contains("display_per_internal")) {
             factor = in_.number(entry["display_per_internal"], path + "/display_per_internal");
         }
-        const UnitConversion u = resolveUnit(unit, display, factor, spec_.source + ": " + path + "/unit");
+        const UnitConversion u =
+            resolveUnit(unit, display, factor, spec_.source + ": " + path + "/unit");
         v.unit = u.unit;
         v.display_unit = u.display_unit;
         v.display_per_internal = u.display_per_internal;
-        if (entry.contains("default")) v.default_value = in_.number(entry["default"], path + "/default");
-        if (entry.contains("min") && !entry["min"].is_null()) v.lower = in_.number(entry["min"], path + "/min");
-        if (entry.contains("max") && !entry["max"].is_null()) v.upper = in_.number(entry["max"], path + "/max");
-        if (entry.contains("description")) v.description = in_.string(entry["description"], path + "/description");
+        if (entry.contains("default"))
+            v.default_value = in_.number(entry["default"], path + "/default");
+        if (entry.contains("min") && !entry["min"].is_null())
+            v.lower = in_.number(entry["min"], path + "/min");
+        if (entry.contains("max") && !entry["max"].is_null())
+            v.upper = in_.number(entry["max"], path + "/max");
+        if (entry.contains("description"))
+            v.description = in_.string(entry["description"], path + "/description");
         if (v.lower > v.upper) in_.fail(path, "min > max");
         if (v.default_value < v.lower || v.default_value > v.upper) {
             in_.fail(path + "/default", std::string("default lies outside [min, max] of this ") +
@@ -116,13 +131,15 @@ private:
             } else if (value.is_string()) {
                 pending.push_back({name, value.get<std::string>(), path});
             } else {
-                in_.fail(path, "expected a number or a constant expression string, got " + in_.describe(value));
+                in_.fail(path, "expected a number or a constant expression string, got " +
+                                   in_.describe(value));
             }
         }
         resolveConstantExpressions(pending, spec_.constants, spec_.source);
     }
 
-    NamedExpression expression(const json& value, const std::string& name, const std::string& path) {
+    NamedExpression expression(const json& value, const std::string& name,
+                               const std::string& path) {
         if (value.is_string()) return {name, value.get<std::string>(), path};
         if (value.is_number()) return {name, value.dump(), path};
         in_.fail(path, "expected an expression string, got " + in_.describe(value));
@@ -137,7 +154,8 @@ private:
             in_.warnUnknownKeys(list[i], path, {"name", "expr", "description"});
             const std::string name = in_.string(in_.member(list[i], path, "name"), path + "/name");
             declare(name, path + "/name");
-            spec_.definitions.push_back(expression(in_.member(list[i], path, "expr"), name, path + "/expr"));
+            spec_.definitions.push_back(
+                expression(in_.member(list[i], path, "expr"), name, path + "/expr"));
         }
     }
 
@@ -146,7 +164,8 @@ private:
         in_.requireObject(rhs, "/rhs");
         for (const auto& [key, value] : rhs.items()) {
             if (!hasState(key)) {
-                in_.fail("/rhs/" + key, "rhs for unknown state '" + key + "' (states: " + stateNames() + ")");
+                in_.fail("/rhs/" + key,
+                         "rhs for unknown state '" + key + "' (states: " + stateNames() + ")");
             }
         }
         for (const Variable& s : spec_.states) {
@@ -162,7 +181,8 @@ private:
             const std::string path = "/outputs/" + std::to_string(i);
             in_.requireObject(list[i], path);
             json variable = list[i];
-            const NamedExpression e = expression(in_.member(list[i], path, "expr"), "", path + "/expr");
+            const NamedExpression e =
+                expression(in_.member(list[i], path, "expr"), "", path + "/expr");
             variable.erase("expr");
             spec_.outputs.push_back(readVariable(variable, path, false));
             spec_.output_expressions.push_back({spec_.outputs.back().name, e.expr, e.path});
@@ -177,14 +197,18 @@ private:
         for (const auto& [row_name, row] : block.items()) {
             const std::string row_path = path + "/" + row_name;
             const auto i = indexOf(spec_.states, row_name);
-            if (!i) in_.fail(row_path, "jacobian row for unknown state '" + row_name + "' (states: " + stateNames() + ")");
+            if (!i)
+                in_.fail(row_path, "jacobian row for unknown state '" + row_name +
+                                       "' (states: " + stateNames() + ")");
             in_.requireObject(row, row_path);
             for (const auto& [col_name, value] : row.items()) {
                 const auto j = indexOf(columns, col_name);
-                if (!j) in_.fail(row_path + "/" + col_name, "jacobian column '" + col_name + "' is not a " +
-                                                                (&columns == &spec_.states ? "state" : "parameter"));
-                entries[*i * columns.size() + *j] =
-                    expression(value, "d(" + row_name + ")/d(" + col_name + ")", row_path + "/" + col_name);
+                if (!j)
+                    in_.fail(row_path + "/" + col_name,
+                             "jacobian column '" + col_name + "' is not a " +
+                                 (&columns == &spec_.states ? "state" : "parameter"));
+                entries[*i * columns.size() + *j] = expression(
+                    value, "d(" + row_name + ")/d(" + col_name + ")", row_path + "/" + col_name);
             }
         }
         return entries;
@@ -195,10 +219,12 @@ private:
         in_.requireObject(jac, "/jacobian");
         in_.warnUnknownKeys(jac, "/jacobian", {"states", "parameters"});
         if (jac.contains("states")) {
-            spec_.jacobian_states = readJacobianBlock(jac["states"], "/jacobian/states", spec_.states);
+            spec_.jacobian_states =
+                readJacobianBlock(jac["states"], "/jacobian/states", spec_.states);
         }
         if (jac.contains("parameters")) {
-            spec_.jacobian_parameters = readJacobianBlock(jac["parameters"], "/jacobian/parameters", spec_.parameters);
+            spec_.jacobian_parameters =
+                readJacobianBlock(jac["parameters"], "/jacobian/parameters", spec_.parameters);
         }
     }
 
@@ -237,7 +263,8 @@ private:
         }
     }
 
-    static std::optional<std::size_t> indexOf(const std::vector<Variable>& vars, const std::string& name) {
+    static std::optional<std::size_t> indexOf(const std::vector<Variable>& vars,
+                                              const std::string& name) {
         for (std::size_t i = 0; i < vars.size(); ++i) {
             if (vars[i].name == name) return i;
         }

@@ -25,8 +25,8 @@ const std::vector<UnitEntry>& unitTable() {
         {"rad", {{"deg", kDegPerRad}, {"rad", 1.0}}},
         {"rad/s", {{"deg/s", kDegPerRad}, {"rad/s", 1.0}}},
         {"m", {{"m", 1.0}, {"ft", 1.0 / kMetresPerFoot}, {"km", 1e-3}}},
-        {"m/s", {{"m/s", 1.0}, {"ft/s", 1.0 / kMetresPerFoot}, {"kt", 3600.0 / 1852.0},
-                 {"km/h", 3.6}}},
+        {"m/s",
+         {{"m/s", 1.0}, {"ft/s", 1.0 / kMetresPerFoot}, {"kt", 3600.0 / 1852.0}, {"km/h", 3.6}}},
         {"s", {{"s", 1.0}}},
         {"1/s", {{"1/s", 1.0}}},
         {"m/s^2", {{"m/s^2", 1.0}, {"ft/s^2", 1.0 / kMetresPerFoot}}},
@@ -69,7 +69,8 @@ UnitConversion resolveUnit(const std::string& unit, const std::optional<std::str
     }
     for (const auto& entry : unitTable()) {
         if (unit != entry.unit) continue;
-        if (!display_unit) return {unit, entry.displays.front().name, entry.displays.front().per_internal};
+        if (!display_unit)
+            return {unit, entry.displays.front().name, entry.displays.front().per_internal};
         std::vector<std::string> options;
         for (const auto& d : entry.displays) {
             if (*display_unit == d.name) return {unit, d.name, d.per_internal};
@@ -79,7 +80,8 @@ UnitConversion resolveUnit(const std::string& unit, const std::optional<std::str
                          unit + "' (known: " + joined(options) +
                          "; or give display_per_internal for a user unit)");
     }
-    throw InputError(where + ": unknown unit '" + unit + "' (known: " + joined(knownInternalUnits()) +
+    throw InputError(where + ": unknown unit '" + unit +
+                     "' (known: " + joined(knownInternalUnits()) +
                      "; or give display_per_internal for a user unit)");
 }
 

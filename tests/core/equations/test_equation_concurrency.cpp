@@ -14,7 +14,8 @@ namespace spinscape::core {
 namespace {
 
 std::filesystem::path normalForm(const std::string& name) {
-    return std::filesystem::path(SPINSCAPE_RESOURCE_DIR) / "models" / "normal_forms" / (name + ".json");
+    return std::filesystem::path(SPINSCAPE_RESOURCE_DIR) / "models" / "normal_forms" /
+           (name + ".json");
 }
 
 struct Sweep {
@@ -84,9 +85,10 @@ TEST(EquationConcurrency, MoreModelsThanCacheSlotsStayCorrect) {
         // Built by append: GCC 12 -O3 gives a false -Wrestrict on "literal" + std::string&&.
         std::string name = "generated ";
         name += std::to_string(i);
-        nlohmann::json doc = {{"format", "spinscape-model"}, {"version", 1}, {"kind", "equations"},
-                              {"name", name}, {"states", {{{"name", "x"}}}},
-                              {"constants", {{"c", i}}}, {"rhs", {{"x", "c - x"}}}};
+        nlohmann::json doc = {{"format", "spinscape-model"}, {"version", 1},
+                              {"kind", "equations"},         {"name", name},
+                              {"states", {{{"name", "x"}}}}, {"constants", {{"c", i}}},
+                              {"rhs", {{"x", "c - x"}}}};
         models.push_back(parseEquationModel(doc, name));
     }
     Vector x(1), p(0), f(1);
@@ -99,7 +101,8 @@ TEST(EquationConcurrency, MoreModelsThanCacheSlotsStayCorrect) {
     }
     // A destroyed model's slot must not be picked up by a new one.
     models.erase(models.begin());
-    nlohmann::json doc = {{"format", "spinscape-model"}, {"version", 1}, {"kind", "equations"}, {"name", "late"},
+    nlohmann::json doc = {{"format", "spinscape-model"}, {"version", 1},
+                          {"kind", "equations"},         {"name", "late"},
                           {"states", {{{"name", "x"}}}}, {"rhs", {{"x", "100 + x"}}}};
     const auto late = parseEquationModel(doc, "late");
     late->evaluate(x, p, f);

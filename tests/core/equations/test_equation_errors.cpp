@@ -26,10 +26,11 @@ json validModel() {
 }
 
 class EquationErrors : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = std::filesystem::temp_directory_path() /
-               ("spinscape-eq-errors-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
+               ("spinscape-eq-errors-" +
+                std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
         std::filesystem::create_directories(dir_);
     }
@@ -49,9 +50,11 @@ protected:
             ADD_FAILURE() << "expected InputError for\n" << text;
         } catch (const InputError& e) {
             const std::string message = e.what();
-            EXPECT_NE(message.find(path.string()), std::string::npos) << "file not named: " << message;
+            EXPECT_NE(message.find(path.string()), std::string::npos)
+                << "file not named: " << message;
             for (const auto& fragment : fragments) {
-                EXPECT_NE(message.find(fragment), std::string::npos) << "missing '" << fragment << "' in: " << message;
+                EXPECT_NE(message.find(fragment), std::string::npos)
+                    << "missing '" << fragment << "' in: " << message;
             }
         }
     }
@@ -75,7 +78,8 @@ TEST_F(EquationErrors, ValidModelLoads) {
 }
 
 TEST_F(EquationErrors, MalformedJsonGivesLineAndColumn) {
-    expectErrorText("{\n  \"format\": \"spinscape-model\",\n  \"version\": 1,,\n}", {":3:16:", "malformed JSON", "unexpected ','"});
+    expectErrorText("{\n  \"format\": \"spinscape-model\",\n  \"version\": 1,,\n}",
+                    {":3:16:", "malformed JSON", "unexpected ','"});
     expectErrorText("{\n  \"states\": [1, 2", {":2:18:", "malformed JSON", "end of input"});
     expectErrorText("{\"constants\": {\"big\": 1e400}}", {"malformed JSON", "overflow"});
 }
@@ -85,7 +89,8 @@ TEST_F(EquationErrors, FileNotFound) {
         loadEquationModel(dir_ / "missing.json");
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("missing.json: cannot open"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("missing.json: cannot open"), std::string::npos)
+            << e.what();
     }
 }
 
@@ -148,7 +153,8 @@ TEST_F(EquationErrors, DivisionByAConstantZero) {
 
 TEST_F(EquationErrors, DivisionByZeroInsideADefinition) {
     json doc = validModel();
-    doc["definitions"] = json::parse(R"([{"name": "z", "expr": "k - 2"}, {"name": "w", "expr": "x / z"}])");
+    doc["definitions"] =
+        json::parse(R"([{"name": "z", "expr": "k - 2"}, {"name": "w", "expr": "x / z"}])");
     doc["rhs"]["x"] = "w";
     expectError(doc, {": /definitions/1/expr: ", "'z'", "is 0 at every sampled point"});
 }
@@ -201,7 +207,8 @@ TEST_F(EquationErrors, NameClashesWithBuiltIn) {
         json doc = validModel();
         doc["parameters"][0]["name"] = name;
         doc["rhs"]["x"] = "x";
-        expectError(doc, {": /parameters/0/name: ", std::string("'") + name + "' clashes with a built-in"});
+        expectError(
+            doc, {": /parameters/0/name: ", std::string("'") + name + "' clashes with a built-in"});
     }
     json doc = validModel();
     doc["states"][1]["name"] = "2y";
@@ -246,19 +253,22 @@ TEST_F(EquationErrors, RangesAndDefaults) {
 
 TEST_F(EquationErrors, DefinitionUsedBeforeItIsDefined) {
     json doc = validModel();
-    doc["definitions"] = json::parse(R"([{"name": "u", "expr": "v + 1"}, {"name": "v", "expr": "x"}])");
+    doc["definitions"] =
+        json::parse(R"([{"name": "u", "expr": "v + 1"}, {"name": "v", "expr": "x"}])");
     expectError(doc, {": /definitions/0/expr: ", "definition 'v' is used before it is defined"});
 }
 
 TEST_F(EquationErrors, WrongExplicitJacobianEntryIsRejected) {
     json doc = validModel();
-    doc["jacobian"] = json::parse(R"({"states": {"x": {"x": "a", "y": "1"}, "y": {"x": "1", "y": "-k"}}})");
+    doc["jacobian"] =
+        json::parse(R"({"states": {"x": {"x": "a", "y": "1"}, "y": {"x": "1", "y": "-k"}}})");
     expectError(doc, {": /jacobian/states/x/y: ", "'1' gives 1", "d(x)/d(y) by differences is -1"});
     doc["jacobian"] = json::parse(R"({"states": {"x": {"x": "a"}, "y": {"x": "1", "y": "-k"}}})");
     expectError(doc, {": /jacobian/states/x: ", "entry for 'y' is omitted (taken as 0)"});
     doc["jacobian"] = json::parse(R"({"states": {"z": {"x": "1"}}})");
     expectError(doc, {": /jacobian/states/z: ", "unknown state 'z'"});
-    doc["jacobian"] = json::parse(R"({"states": {"x": {"x": "a", "y": "-1"}, "y": {"x": "1", "y": "-k"}},
+    doc["jacobian"] =
+        json::parse(R"({"states": {"x": {"x": "a", "y": "-1"}, "y": {"x": "1", "y": "-k"}},
                                       "parameters": {"x": {"a": "y"}}})");
     expectError(doc, {": /jacobian/parameters/x/a: ", "d(x)/d(a) by differences"});
 }
@@ -279,8 +289,10 @@ TEST_F(EquationErrors, UnknownKeysWarnButLoad) {
     doc["states"][0]["colour"] = "red";
     const auto model = loadEquationModel(write(doc.dump()));
     ASSERT_EQ(model->warnings().size(), 2u);
-    EXPECT_NE(model->warnings()[0].find("/colour: unknown key ignored"), std::string::npos) << model->warnings()[0];
-    EXPECT_NE(model->warnings()[1].find("/states/0/colour: unknown key ignored"), std::string::npos);
+    EXPECT_NE(model->warnings()[0].find("/colour: unknown key ignored"), std::string::npos)
+        << model->warnings()[0];
+    EXPECT_NE(model->warnings()[1].find("/states/0/colour: unknown key ignored"),
+              std::string::npos);
 }
 
 TEST_F(EquationErrors, UnitsConvertForDisplay) {

@@ -19,14 +19,16 @@ using CVector = Eigen::VectorXcd;
 using CMatrix = Eigen::MatrixXcd;
 
 std::filesystem::path normalForm(const std::string& name) {
-    return std::filesystem::path(SPINSCAPE_RESOURCE_DIR) / "models" / "normal_forms" / (name + ".json");
+    return std::filesystem::path(SPINSCAPE_RESOURCE_DIR) / "models" / "normal_forms" /
+           (name + ".json");
 }
 
 // Multilinear forms of f at x0 from differences of the model's Jacobian: B from first and C
 // from second differences of J (exact for J quadratic, O(h^2) otherwise).
 class MultilinearForms {
-public:
-    MultilinearForms(const DynamicalSystem& sys, const Vector& x0, const Vector& p) : n_(sys.stateCount()) {
+  public:
+    MultilinearForms(const DynamicalSystem& sys, const Vector& x0, const Vector& p)
+        : n_(sys.stateCount()) {
         const double h = 1e-4;
         const auto J = [&](const Vector& x) {
             Matrix out(n_, n_);
@@ -42,17 +44,20 @@ public:
         dJ_.resize(static_cast<std::size_t>(n_));
         d2J_.assign(static_cast<std::size_t>(n_ * n_), Matrix());
         for (Eigen::Index k = 0; k < n_; ++k) {
-            dJ_[static_cast<std::size_t>(k)] = (shifted(k, h, k, 0) - shifted(k, -h, k, 0)) / (2 * h);
+            dJ_[static_cast<std::size_t>(k)] =
+                (shifted(k, h, k, 0) - shifted(k, -h, k, 0)) / (2 * h);
             for (Eigen::Index l = 0; l < n_; ++l) {
                 d2J_[static_cast<std::size_t>(k * n_ + l)] =
-                    (shifted(k, h, l, h) - shifted(k, h, l, -h) - shifted(k, -h, l, h) + shifted(k, -h, l, -h)) /
+                    (shifted(k, h, l, h) - shifted(k, h, l, -h) - shifted(k, -h, l, h) +
+                     shifted(k, -h, l, -h)) /
                     (4 * h * h);
             }
         }
     }
     CVector B(const CVector& u, const CVector& v) const {
         CVector out = CVector::Zero(n_);
-        for (Eigen::Index k = 0; k < n_; ++k) out += dJ_[static_cast<std::size_t>(k)].cast<Complex>() * u * v[k];
+        for (Eigen::Index k = 0; k < n_; ++k)
+            out += dJ_[static_cast<std::size_t>(k)].cast<Complex>() * u * v[k];
         return out;
     }
     CVector C(const CVector& u, const CVector& v, const CVector& w) const {
@@ -65,14 +70,15 @@ public:
         return out;
     }
 
-private:
+  private:
     Eigen::Index n_;
     std::vector<Matrix> dJ_;
     std::vector<Matrix> d2J_;
 };
 
 // l1 with <p,q> = 1 and <q,q> = q_norm2.
-double firstLyapunov(const DynamicalSystem& sys, const Vector& x0, const Vector& p, double q_norm2) {
+double firstLyapunov(const DynamicalSystem& sys, const Vector& x0, const Vector& p,
+                     double q_norm2) {
     const Eigen::Index n = sys.stateCount();
     Matrix A(n, n);
     sys.jacobianState(x0, p, A);
@@ -91,7 +97,8 @@ double firstLyapunov(const DynamicalSystem& sys, const Vector& x0, const Vector&
     const CVector a = Ac.partialPivLu().solve(forms.B(q, qbar));
     const CMatrix shifted = Complex(0.0, 2.0 * omega) * CMatrix::Identity(n, n) - Ac;
     const CVector b = shifted.partialPivLu().solve(forms.B(q, q));
-    const Complex value = pv.dot(forms.C(q, q, qbar)) - 2.0 * pv.dot(forms.B(q, a)) + pv.dot(forms.B(qbar, b));
+    const Complex value =
+        pv.dot(forms.C(q, q, qbar)) - 2.0 * pv.dot(forms.B(q, a)) + pv.dot(forms.B(qbar, b));
     return value.real() / (2.0 * omega);
 }
 
@@ -119,7 +126,8 @@ TEST(HopfNormalForm, FirstLyapunovCoefficientInBothNormalisations) {
             Vector p(3);
             p << 0.0, omega, s;
             // <q,q> = 1 (MatCont, Kuznetsov's n-dimensional formula): l1 = 2 s / omega.
-            EXPECT_NEAR(firstLyapunov(*hopf, origin, p, 1.0), 2.0 * s / omega, 1e-6) << s << " " << omega;
+            EXPECT_NEAR(firstLyapunov(*hopf, origin, p, 1.0), 2.0 * s / omega, 1e-6)
+                << s << " " << omega;
             // <q,q> = 1/2, i.e. complex coordinate z = x + i y: l1 = s / omega.
             EXPECT_NEAR(firstLyapunov(*hopf, origin, p, 0.5), s / omega, 1e-6) << s << " " << omega;
         }

@@ -15,11 +15,12 @@
 namespace spinscape::core {
 namespace {
 
-constexpr double kValueTolerance = 1e-12;     // relative; the same arithmetic up to ordering
-constexpr double kJacobianTolerance = 1e-8;   // explicit vs Richardson differences (issue 3 item 6)
+constexpr double kValueTolerance = 1e-12;    // relative; the same arithmetic up to ordering
+constexpr double kJacobianTolerance = 1e-8;  // explicit vs Richardson differences (issue 3 item 6)
 
 std::filesystem::path normalForm(const std::string& name) {
-    return std::filesystem::path(SPINSCAPE_RESOURCE_DIR) / "models" / "normal_forms" / (name + ".json");
+    return std::filesystem::path(SPINSCAPE_RESOURCE_DIR) / "models" / "normal_forms" /
+           (name + ".json");
 }
 
 using Reference = std::function<Vector(const Vector& x, const Vector& p)>;
@@ -33,41 +34,63 @@ struct Case {
 
 std::vector<Case> cases() {
     return {
-        {"fold", {"x"}, {"mu"}, [](const Vector& x, const Vector& p) {
+        {"fold",
+         {"x"},
+         {"mu"},
+         [](const Vector& x, const Vector& p) {
              Vector f(1);
              f << p[0] - x[0] * x[0];
              return f;
          }},
-        {"cusp", {"x"}, {"a", "b"}, [](const Vector& x, const Vector& p) {
+        {"cusp",
+         {"x"},
+         {"a", "b"},
+         [](const Vector& x, const Vector& p) {
              Vector f(1);
              f << -(x[0] * x[0] * x[0] + p[0] * x[0] + p[1]);
              return f;
          }},
-        {"butterfly", {"x"}, {"a", "b", "c", "d"}, [](const Vector& x, const Vector& p) {
+        {"butterfly",
+         {"x"},
+         {"a", "b", "c", "d"},
+         [](const Vector& x, const Vector& p) {
              const double v = x[0];
              Vector f(1);
              f << -(std::pow(v, 5) + p[0] * v * v * v + p[1] * v * v + p[2] * v + p[3]);
              return f;
          }},
-        {"hopf", {"x", "y"}, {"mu", "omega", "s"}, [](const Vector& x, const Vector& p) {
+        {"hopf",
+         {"x", "y"},
+         {"mu", "omega", "s"},
+         [](const Vector& x, const Vector& p) {
              const double r2 = x[0] * x[0] + x[1] * x[1];
              Vector f(2);
-             f << p[0] * x[0] - p[1] * x[1] + p[2] * x[0] * r2, p[1] * x[0] + p[0] * x[1] + p[2] * x[1] * r2;
+             f << p[0] * x[0] - p[1] * x[1] + p[2] * x[0] * r2,
+                 p[1] * x[0] + p[0] * x[1] + p[2] * x[1] * r2;
              return f;
          }},
-        {"pitchfork", {"x", "y"}, {"mu"}, [](const Vector& x, const Vector& p) {
+        {"pitchfork",
+         {"x", "y"},
+         {"mu"},
+         [](const Vector& x, const Vector& p) {
              Vector f(2);
              f << p[0] * x[0] - x[0] * x[0] * x[0], -x[1];
              return f;
          }},
-        {"bautin", {"x", "y"}, {"beta1", "beta2", "s"}, [](const Vector& x, const Vector& p) {
+        {"bautin",
+         {"x", "y"},
+         {"beta1", "beta2", "s"},
+         [](const Vector& x, const Vector& p) {
              const double r2 = x[0] * x[0] + x[1] * x[1];
              const double g = p[1] * r2 + p[2] * r2 * r2;
              Vector f(2);
              f << p[0] * x[0] - x[1] + g * x[0], x[0] + p[0] * x[1] + g * x[1];
              return f;
          }},
-        {"bogdanov_takens", {"x", "y"}, {"beta1", "beta2", "s"}, [](const Vector& x, const Vector& p) {
+        {"bogdanov_takens",
+         {"x", "y"},
+         {"beta1", "beta2", "s"},
+         [](const Vector& x, const Vector& p) {
              Vector f(2);
              f << x[1], p[0] + p[1] * x[0] + x[0] * x[0] + p[2] * x[0] * x[1];
              return f;
@@ -88,8 +111,10 @@ TEST(NormalForms, LoadWithDeclaredNamesAndNoWarnings) {
         const auto model = loadEquationModel(normalForm(c.file));
         ASSERT_EQ(model->stateCount(), static_cast<Eigen::Index>(c.states.size()));
         ASSERT_EQ(model->parameterCount(), static_cast<Eigen::Index>(c.parameters.size()));
-        for (std::size_t i = 0; i < c.states.size(); ++i) EXPECT_EQ(model->states()[i].name, c.states[i]);
-        for (std::size_t k = 0; k < c.parameters.size(); ++k) EXPECT_EQ(model->parameters()[k].name, c.parameters[k]);
+        for (std::size_t i = 0; i < c.states.size(); ++i)
+            EXPECT_EQ(model->states()[i].name, c.states[i]);
+        for (std::size_t k = 0; k < c.parameters.size(); ++k)
+            EXPECT_EQ(model->parameters()[k].name, c.parameters[k]);
         EXPECT_TRUE(model->warnings().empty()) << model->warnings().front();
         EXPECT_TRUE(model->hasExactJacobian());
         EXPECT_TRUE(model->hasExactParameterJacobian());
@@ -200,7 +225,8 @@ TEST(NormalForms, DeclaredSymmetriesHold) {
                 const Vector p = uniform(model->parameterCount(), rng);
                 const Vector mirrored = (*model)(s.applyToState(x), s.applyToParameters(p));
                 const Vector expected = s.state_signs.cwiseProduct((*model)(x, p));
-                EXPECT_LT((mirrored - expected).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + expected.norm()));
+                EXPECT_LT((mirrored - expected).cwiseAbs().maxCoeff(),
+                          1e-13 * (1.0 + expected.norm()));
             }
             ++checked;
         }

@@ -22,7 +22,7 @@ namespace spinscape::core {
 /// [states | parameters | definitions]. Construction compiles (and so validates) all
 /// expressions; evaluation allocates nothing.
 class EquationEvaluator {
-public:
+  public:
     /// Throws InputError "source: /json/path: problem" for syntax errors (with column),
     /// unknown symbols (named, with the expression), assignments and several results.
     explicit EquationEvaluator(const EquationSpec& spec);
@@ -51,7 +51,7 @@ public:
     /// zero at every one of the sampled points (e.g. "x/(0*y)"). Load-time check.
     void checkDenominators(const EquationSpec& spec, std::mt19937_64& rng);
 
-private:
+  private:
     struct Entry {
         Eigen::Index row;
         Eigen::Index col;

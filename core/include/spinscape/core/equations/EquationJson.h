@@ -16,7 +16,7 @@ nlohmann::json parseJsonDocument(std::string_view text, const std::string& sourc
 
 /// Reads members of one document; every failure throws InputError "source: /path: problem".
 class JsonFieldReader {
-public:
+  public:
     JsonFieldReader(std::string source, std::vector<std::string>& warnings)
         : source_(std::move(source)), warnings_(warnings) {}
 
@@ -37,7 +37,7 @@ public:
     void warnUnknownKeys(const nlohmann::json& object, const std::string& path,
                          std::initializer_list<const char*> known) const;
 
-private:
+  private:
     std::string source_;
     std::vector<std::string>& warnings_;
 };

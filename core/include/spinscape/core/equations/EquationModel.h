@@ -20,7 +20,7 @@ class EquationEvaluator;
 /// call concurrently: each thread gets its own compiled copy of the expressions (created on
 /// the thread's first call, then reused without allocation).
 class EquationModel final : public DynamicalSystem {
-public:
+  public:
     /// Compiles and checks spec: syntax, unknown symbols, division by a constant zero,
     /// explicit Jacobian entries and symmetries against sampled points.
     /// Throws InputError naming spec.source, the JSON path and the problem.
@@ -50,7 +50,7 @@ public:
     const std::vector<std::string>& warnings() const { return spec_.warnings; }
     const EquationSpec& spec() const { return spec_; }
 
-private:
+  private:
     EquationEvaluator& evaluator() const;
 
     EquationSpec spec_;
@@ -62,6 +62,7 @@ private:
 std::unique_ptr<EquationModel> loadEquationModel(const std::filesystem::path& json);
 
 /// Same for an already parsed document; source_name labels messages (usually the path).
-std::unique_ptr<EquationModel> parseEquationModel(const nlohmann::json& document, const std::string& source_name);
+std::unique_ptr<EquationModel> parseEquationModel(const nlohmann::json& document,
+                                                  const std::string& source_name);
 
 }  // namespace spinscape::core

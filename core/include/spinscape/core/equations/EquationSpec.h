@@ -30,8 +30,8 @@ struct EquationSpec {
     std::vector<Variable> states;
     std::vector<Variable> parameters;
     std::vector<std::pair<std::string, double>> constants;  ///< finite values, in file order
-    std::vector<NamedExpression> definitions;  ///< evaluated in order before the rhs
-    std::vector<NamedExpression> rhs;          ///< one per state, in state order
+    std::vector<NamedExpression> definitions;               ///< evaluated in order before the rhs
+    std::vector<NamedExpression> rhs;                       ///< one per state, in state order
     std::vector<Variable> outputs;
     std::vector<NamedExpression> output_expressions;  ///< parallel to outputs
     /// Explicit df/dx, row-major n x n; an empty expr is an exact zero. Absent: differenced.

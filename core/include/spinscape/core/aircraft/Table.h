@@ -5,8 +5,11 @@
 // Interpolation in the first two axes is linear, natural (bi)cubic spline or monotone
 // (Fritsch-Carlson) cubic Hermite; a third axis, if present, is always interpolated
 // linearly between 2-D slices (BACTM used linear interpolation for its 3-variable tables).
-// No extrapolation: arguments are clamped to the table edges, as Warley's and BACTM's
-// programs did, and the derivative with respect to a clamped argument is zero.
+// No extrapolation: arguments are clamped to the table edges, as BACTM ch. VI-B states
+// ("no extrapolation was accomplished"), and the derivative with respect to a clamped
+// argument is zero. (Warley's GYRATES clamps the cell index JA, JB but not the fraction
+// DLOS, DBLOT, so beyond 90 deg alpha or 40 deg beta it extrapolates the edge cell
+// linearly; we clamp, as issue 3 asks, and flag the state instead.)
 
 #include <string>
 #include <vector>

@@ -191,6 +191,17 @@ TrimResult solveTrim(const TrimProblem& pr, const TrimOptions& o) {
            << (stuck ? std::to_string(norm) : std::to_string(o.max_iterations) + " iterations (|residual| = " +
                                                   std::to_string(norm) + ")")
            << " (a local minimum of the residual, or no trim exists here)";
+        // Name the equation that is furthest from satisfied, in display units.
+        Eigen::Index worst = 0;
+        G.cwiseAbs().maxCoeff(&worst);
+        if (worst < sys.stateCount()) {
+            const Variable& v = sys.states()[static_cast<size_t>(worst)];
+            os << "; largest residual " << v.name << "_dot = " << v.toDisplay(G[worst]) << " "
+               << v.display_unit << "/s";
+        } else {
+            os << "; largest residual in the condition '"
+               << pr.constraints[static_cast<size_t>(worst - sys.stateCount())].name << "'";
+        }
         res.reason = os.str();
     }
     finish(eq, z, J, o, res);

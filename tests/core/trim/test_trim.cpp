@@ -93,17 +93,23 @@ TEST(Trim, LevelFlightBeyondTheElevatorLimitSaysSo) {
     const TrimResult ok = trim(*sys, sys->defaultState(), p, spec);
     EXPECT_EQ(ok.status, TrimStatus::Converged) << ok.reason;
     EXPECT_LT(ok.residual_norm, 1e-10);
-    // Too slow: the elevator needed exceeds the stop.
+    // Too slow for the F-111A: the lift needed is beyond the tables' CL max (no trim).
     spec.V_mps = 150 * kMetresPerFoot;
     const TrimResult slow = trim(*sys, sys->defaultState(), p, spec);
-    if (slow.residual_norm < 1e-10) {
-        EXPECT_EQ(slow.status, TrimStatus::OutOfLimits);
-        EXPECT_NE(slow.reason.find("delta_e"), std::string::npos) << slow.reason;
-        EXPECT_NE(slow.reason.find("beyond the limit"), std::string::npos) << slow.reason;
-    } else {
-        EXPECT_NE(slow.status, TrimStatus::Converged);
-        EXPECT_FALSE(slow.reason.empty());
-    }
+    EXPECT_NE(slow.status, TrimStatus::Converged);
+    EXPECT_GT(slow.residual_norm, 1e-6);
+    EXPECT_NE(slow.reason.find("largest residual"), std::string::npos) << slow.reason;
+    // The synthetic aircraft at 30 m/s trims (alpha 57 deg), but only with the elevator
+    // beyond its stop (-29.9 deg).
+    auto syn = makeAircraftSystem(testing::syntheticAircraft(), "wind8");
+    TrimSpec low{TrimCondition::Level};
+    low.V_mps = 30.0;
+    const TrimResult beyond = trim(*syn, syn->defaultState(), syn->defaultParameters(), low);
+    EXPECT_LT(beyond.residual_norm, 1e-10);
+    ASSERT_EQ(beyond.status, TrimStatus::OutOfLimits) << beyond.reason;
+    EXPECT_LT(paramOf(*syn, beyond, "delta_e"), -25 * kDeg);
+    EXPECT_EQ(beyond.reason.rfind("delta_e = -", 0), 0u) << beyond.reason;
+    EXPECT_NE(beyond.reason.find("deg is beyond the limit -25 deg"), std::string::npos) << beyond.reason;
 }
 
 TEST(Trim, AlflexTrivialTrimAndConditionsItCannotDo) {

@@ -52,12 +52,14 @@ LocatedZero locateOnArc(ArcStepper& stepper, double sigma_end, double psi_start,
             if (side == -1) f_hi *= 0.5;
             side = -1;
         }
+        // Converged when the arclength bracket is narrow; the parameter bracket alone is not
+        // enough (at a fold or on a curve where this parameter is stationary it is tiny long
+        // before the state is located).
         const double p_scale = std::max(1.0, std::abs(u[parameter_index]));
-        const bool narrow = (hi - lo) <= tolerance * size;
-        const bool parameter_fixed =
-            std::abs(u_hi[parameter_index] - u_lo[parameter_index]) <= tolerance * p_scale &&
-            (hi - lo) <= std::sqrt(tolerance) * size;
-        if (narrow || parameter_fixed) {
+        const bool narrow = (hi - lo) <= tolerance * size &&
+                            std::abs(u_hi[parameter_index] - u_lo[parameter_index]) <=
+                                tolerance * p_scale;
+        if (narrow) {
             best.converged = true;
             break;
         }

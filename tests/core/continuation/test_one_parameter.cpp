@@ -260,6 +260,7 @@ TEST(OneParameter, CancelStopsPromptly) {
     auto sys = testing::foldSystem();
     ContinuationProblem problem = makeProblem(sys, "mu", vec({1.0}), vec({1.0}), -1.0, 1e6);
     ContinuationOptions options;
+    options.ds = 1e-4;
     options.ds_max = 1e-3;
     ContinuationIterator it(problem, options, Direction::Forward);
     std::atomic<bool> cancel{false};

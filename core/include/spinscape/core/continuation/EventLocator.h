@@ -22,8 +22,8 @@ struct LocatedZero {
 using ArcTestFunction = std::function<double(const Vector& u)>;
 
 /// Illinois (modified regula falsi) with bisection safeguards on sigma in (0, sigma_end),
-/// where psi(0) = psi_start and psi(sigma_end) = psi_end have opposite signs. Stops when the
-/// bracket is below tolerance * (1 + |u|_W) in arclength, or when |Delta p| between the bracket
+/// where psi(0) = psi_start and psi(sigma_end) = psi_end have opposite signs. Converged when
+/// the bracket is below tolerance * (1 + |u|_W) in arclength and |Delta p| between the bracket
 /// ends is below tolerance * max(1, |p|) for the unknown `parameter_index`.
 LocatedZero locateOnArc(ArcStepper& stepper, double sigma_end, double psi_start, double psi_end,
                         const ArcTestFunction& psi, Eigen::Index parameter_index, double tolerance,

@@ -1,0 +1,216 @@
+// Continuation throughput: points per second of one-parameter continuation with eigenvalues
+// and event tests (LP, BP, HB located) at every point, Kubicek vs pseudo-arclength near
+// folds (points/s and points needed), and two-parameter fold-curve points per second.
+// Targets (issue 4): >= 66,000 points/s on ALFLEX 5-state, >= 5,000 on F-111A 8-state,
+// >= 1,000 fold-curve points/s.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+
+#include "spinscape/core/DynamicalSystem.h"
+#include "spinscape/core/continuation/Continuation.h"
+#include "spinscape/core/continuation/CurveIterator.h"
+#include "spinscape/core/models/ModelRegistry.h"
+
+namespace sc = spinscape::core;
+namespace cont = spinscape::core::continuation;
+using sc::Vector;
+
+namespace {
+
+/// 5 states with folds and a stable focus: x1' = -(x1^3 + a x1 + lambda) (cusp), coupled
+/// one-way into x2..x5 (x4, x5 a damped oscillator). Analytic Jacobian, no allocation.
+class FoldRich5 final : public sc::DynamicalSystem {
+public:
+    FoldRich5() {
+        for (const char* s : {"x1", "x2", "x3", "x4", "x5"}) states_.push_back({s, "1", "1"});
+        parameters_ = {{"lambda", "1", "1"}, {"a", "1", "1", 1.0, -1.0}};
+    }
+    std::string name() const override { return "fold-rich-5"; }
+    bool hasExactJacobian() const override { return true; }
+    void evaluate(sc::ConstVectorRef x, sc::ConstVectorRef p, sc::VectorRef f) const override {
+        f[0] = -(x[0] * x[0] * x[0] + p[1] * x[0] + p[0]);
+        f[1] = -x[1] + x[0] * x[0];
+        f[2] = -2.0 * x[2] + x[0] * x[1];
+        f[3] = -0.5 * x[3] - 2.0 * x[4] + x[2];
+        f[4] = 2.0 * x[3] - 0.5 * x[4] + 0.1 * x[0];
+    }
+    void jacobianState(sc::ConstVectorRef x, sc::ConstVectorRef p, sc::MatrixRef J) const override {
+        J.setZero();
+        J(0, 0) = -(3.0 * x[0] * x[0] + p[1]);
+        J(1, 0) = 2.0 * x[0];
+        J(1, 1) = -1.0;
+        J(2, 0) = x[1];
+        J(2, 1) = x[0];
+        J(2, 2) = -2.0;
+        J(3, 2) = 1.0;
+        J(3, 3) = -0.5;
+        J(3, 4) = -2.0;
+        J(4, 0) = 0.1;
+        J(4, 3) = 2.0;
+        J(4, 4) = -0.5;
+    }
+    void jacobianParameter(sc::ConstVectorRef x, sc::ConstVectorRef, Eigen::Index k,
+                           sc::VectorRef d) const override {
+        d.setZero();
+        d[0] = k == 0 ? -1.0 : -x[0];
+    }
+};
+
+/// Roll coupling, 5 states (p, q, r, alpha, beta) with constant derivatives (the classic
+/// inertial-coupling form, cf. BACTM ch. V): quadratic, laterally symmetric in delta_a.
+class RollCoupling5 final : public sc::DynamicalSystem {
+public:
+    RollCoupling5() {
+        for (const char* s : {"p", "q", "r", "alpha", "beta"}) states_.push_back({s, "1", "1"});
+        parameters_ = {{"delta_a", "rad", "deg", sc::kDegPerRad},
+                       {"delta_e", "rad", "deg", sc::kDegPerRad}};
+    }
+    std::string name() const override { return "roll-coupling-5"; }
+    bool hasExactJacobian() const override { return true; }
+    void evaluate(sc::ConstVectorRef x, sc::ConstVectorRef u, sc::VectorRef f) const override {
+        const double p = x[0], q = x[1], r = x[2], a = x[3], b = x[4];
+        f[0] = -i1 * q * r + Lb * b + Lp * p + Lr * r + Lda * u[0];
+        f[1] = i2 * p * r + Ma * a + Mq * q + Mde * u[1];
+        f[2] = i3 * p * q + Nb * b + Nr * r + Np * p + Nda * u[0];
+        f[3] = q - p * b + Za * a + Zde * u[1];
+        f[4] = Yb * b + p * a - r;
+    }
+    void jacobianState(sc::ConstVectorRef x, sc::ConstVectorRef, sc::MatrixRef J) const override {
+        const double p = x[0], q = x[1], r = x[2], a = x[3], b = x[4];
+        J << Lp, -i1 * r, -i1 * q + Lr, 0, Lb,  //
+            i2 * r, Mq, i2 * p, Ma, 0,          //
+            i3 * q + Np, i3 * p, Nr, 0, Nb,     //
+            -b, 1, 0, Za, -p,                   //
+            a, 0, -1, p, Yb;
+    }
+    void jacobianParameter(sc::ConstVectorRef, sc::ConstVectorRef, Eigen::Index k,
+                           sc::VectorRef d) const override {
+        d.setZero();
+        if (k == 0) {
+            d[0] = Lda;
+            d[2] = Nda;
+        } else {
+            d[1] = Mde;
+            d[3] = Zde;
+        }
+    }
+
+private:
+    static constexpr double i1 = 1.0, i2 = 0.9, i3 = -0.8;
+    static constexpr double Lb = -20, Lp = -2, Lr = 0.5, Lda = 20;
+    static constexpr double Ma = -5, Mq = -1, Mde = -5;
+    static constexpr double Nb = 4, Nr = -0.5, Np = -0.1, Nda = -1;
+    static constexpr double Za = -1, Zde = -0.1, Yb = -0.2;
+};
+
+cont::ContinuationOptions benchOptions() {
+    cont::ContinuationOptions o;
+    o.newton_tolerance = 1e-9;  // as the AUTO reference figure
+    o.detection = cont::DetectionLevel::Locate;
+    o.store_eigenvalues = true;
+    return o;
+}
+
+void runBranches(benchmark::State& state, const cont::ContinuationProblem& problem,
+                 const cont::ContinuationOptions& options) {
+    std::size_t points = 0, specials = 0, newton = 0;
+    for (auto _ : state) {
+        const cont::Branch b = cont::continueBothDirections(problem, options);
+        points += b.points.size();
+        specials += b.special_points.size();
+        for (const auto& p : b.points) newton += static_cast<std::size_t>(p.newton_iterations);
+        benchmark::DoNotOptimize(b.points.data());
+    }
+    state.counters["points_per_s"] =
+        benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsRate);
+    const double runs = static_cast<double>(state.iterations());
+    state.counters["points_per_branch"] = static_cast<double>(points) / runs;
+    state.counters["special_per_branch"] = static_cast<double>(specials) / runs;
+    state.counters["newton_per_point"] = static_cast<double>(newton) / static_cast<double>(points);
+}
+
+void BM_FoldRich5_PseudoArclength(benchmark::State& state) {
+    auto sys = std::make_shared<FoldRich5>();
+    Vector p(2), x = Vector::Zero(5);
+    p << 0.0, -1.0;
+    auto problem = cont::makeProblem(sys, "lambda", p, x, -2.0, 2.0);
+    runBranches(state, problem, benchOptions());
+}
+BENCHMARK(BM_FoldRich5_PseudoArclength)->Unit(benchmark::kMillisecond);
+
+void BM_FoldRich5_Kubicek(benchmark::State& state) {
+    auto sys = std::make_shared<FoldRich5>();
+    Vector p(2), x = Vector::Zero(5);
+    p << 0.0, -1.0;
+    auto problem = cont::makeProblem(sys, "lambda", p, x, -2.0, 2.0);
+    auto options = benchOptions();
+    options.method = cont::ContinuationMethod::Kubicek;
+    runBranches(state, problem, options);
+}
+BENCHMARK(BM_FoldRich5_Kubicek)->Unit(benchmark::kMillisecond);
+
+void BM_RollCoupling5(benchmark::State& state) {
+    auto sys = std::make_shared<RollCoupling5>();
+    Vector p(2), x = Vector::Zero(5);
+    p << 0.0, 0.0;
+    auto problem = cont::makeProblem(sys, "delta_a", p, x, -20.0 / sc::kDegPerRad,
+                                     20.0 / sc::kDegPerRad);
+    auto options = benchOptions();
+    options.scaling = cont::ScalingMode::Display;
+    options.ds_max = 0.5;
+    runBranches(state, problem, options);
+}
+BENCHMARK(BM_RollCoupling5)->Unit(benchmark::kMillisecond);
+
+void BM_Alflex5(benchmark::State& state) {
+    std::shared_ptr<const sc::DynamicalSystem> sys;
+    try {
+        sys = sc::loadModel("alflex");
+    } catch (const std::exception& e) {
+        state.SkipWithError(e.what());
+        return;
+    }
+    const Eigen::Index k = sys->requireParameterIndex("delta_a");
+    Vector p = sys->defaultParameters();
+    p[k] = 0.0;
+    auto problem = cont::makeProblem(sys, "delta_a", p, sys->defaultState(), -20.0 / sc::kDegPerRad,
+                                     20.0 / sc::kDegPerRad);
+    auto options = benchOptions();
+    options.scaling = cont::ScalingMode::Display;
+    options.ds_max = 0.5;
+    options.max_steps = 20000;
+    runBranches(state, problem, options);
+}
+BENCHMARK(BM_Alflex5)->Unit(benchmark::kMillisecond);
+
+void BM_FoldCurve_FoldRich5(benchmark::State& state) {
+    auto sys = std::make_shared<FoldRich5>();
+    // Fold of the cusp part at a = -1: x1 = 1/sqrt(3), lambda = -2/(3 sqrt 3).
+    const double x1 = 1.0 / std::sqrt(3.0);
+    cont::CurveProblem problem;
+    problem.system = sys;
+    problem.type = cont::CurveType::Fold;
+    problem.free_parameters = {0, 1};
+    problem.parameters = Vector(2);
+    problem.parameters << -(x1 * x1 * x1 - x1), -1.0;
+    problem.start_state = Vector::Zero(5);
+    problem.start_state[0] = x1;
+    problem.parameter_min = {-3.0, -3.0};
+    problem.parameter_max = {3.0, 0.5};
+    std::size_t points = 0;
+    for (auto _ : state) {
+        const cont::Curve c = cont::continueCurveBothDirections(problem, benchOptions());
+        points += c.points.size();
+        benchmark::DoNotOptimize(c.points.data());
+    }
+    state.counters["points_per_s"] =
+        benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsRate);
+    state.counters["points_per_curve"] =
+        static_cast<double>(points) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_FoldCurve_FoldRich5)->Unit(benchmark::kMillisecond);
+
+}  // namespace

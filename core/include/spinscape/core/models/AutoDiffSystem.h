@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cassert>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "spinscape/core/DynamicalSystem.h"
@@ -51,6 +52,7 @@ public:
     using ADOne = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
 
     void evaluate(ConstVectorRef x, ConstVectorRef p, VectorRef f) const override {
+        assert(x.size() == N && p.size() <= kMaxAutoDiffParameters);
         std::array<double, N> xs{}, fs{};
         std::array<double, kMaxAutoDiffParameters> ps{};
         for (int i = 0; i < N; ++i) xs[i] = x[i];

@@ -4,6 +4,7 @@
 
 #include "spinscape/core/Error.h"
 #include "spinscape/core/models/AircraftSystem.h"
+#include "spinscape/core/models/LinearDerivativeAerodynamics.h"
 
 namespace spinscape::core {
 
@@ -28,6 +29,12 @@ void validate(const AircraftData& a) {
     positive(a.geometry.S_m2, "S");
     positive(a.geometry.b_m, "b");
     positive(a.geometry.cbar_m, "cbar");
+    // The formulations pass alpha-dot = 0 to the aerodynamics (aircraftLoads): refuse a
+    // model that would silently lose its alpha-dot derivatives.
+    if (const auto* lin = dynamic_cast<const LinearDerivativeAerodynamics*>(a.aerodynamics.get()))
+        if (!lin->derivatives.col(kLinAlphaDot).isZero(0.0))
+            throw InputError(where + "alpha-dot derivatives are not supported by the aircraft "
+                             "formulations (set them to zero or use an equation model)");
     if (!(m.Ix_kgm2 * m.Iz_kgm2 - m.Ixz_kgm2 * m.Ixz_kgm2 > 0.0))
         throw InputError(where + "Ix Iz - Ixz^2 must be positive (inertia tensor not definite)");
 }

@@ -239,6 +239,11 @@ TEST(Formulations, UnknownFormulationAndBadDataAreInputErrors) {
     auto noaero = testing::syntheticAircraft();
     noaero->aerodynamics = nullptr;
     EXPECT_THROW(makeAircraftSystem(noaero, "body12"), InputError);
+    auto alphadot = testing::syntheticAircraft();
+    auto aero = testing::syntheticAerodynamics();
+    aero->derivatives(4, kLinAlphaDot) = -3.0;
+    alphadot->aerodynamics = aero;
+    EXPECT_THROW(makeAircraftSystem(alphadot, "wind8"), InputError);
 }
 
 }  // namespace

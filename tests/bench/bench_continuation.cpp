@@ -13,6 +13,7 @@
 #include "spinscape/core/continuation/Continuation.h"
 #include "spinscape/core/continuation/CurveIterator.h"
 #include "spinscape/core/models/ModelRegistry.h"
+#include "spinscape/core/trim/TrimConditions.h"
 
 namespace sc = spinscape::core;
 namespace cont = spinscape::core::continuation;
@@ -185,6 +186,36 @@ void BM_Alflex5(benchmark::State& state) {
     runBranches(state, problem, options);
 }
 BENCHMARK(BM_Alflex5)->Unit(benchmark::kMillisecond);
+
+/// F-111A wind8 (smooth tables), level trim at 20,000 ft (the model's default h) and
+/// 500 ft/s, thrust fixed: the elevator branch over the elevator's range.
+void BM_F111A_Wind8_Elevator(benchmark::State& state) {
+    std::shared_ptr<const sc::DynamicalSystem> sys;
+    sc::TrimResult trimmed;
+    try {
+        sys = sc::loadModel("f111a", "wind8");
+        sc::TrimSpec spec;
+        spec.condition = sc::TrimCondition::Level;
+        spec.V_mps = 500.0 * sc::kMetresPerFoot;
+        trimmed = sc::trim(*sys, sys->defaultState(), sys->defaultParameters(), spec);
+    } catch (const std::exception& e) {
+        state.SkipWithError(e.what());
+        return;
+    }
+    if (!trimmed.converged()) {
+        state.SkipWithError("F-111A level trim did not converge");
+        return;
+    }
+    const Eigen::Index k = sys->requireParameterIndex("delta_e");
+    const auto& de = sys->parameters()[static_cast<size_t>(k)];
+    auto problem = cont::makeProblem(sys, "delta_e", trimmed.p, trimmed.x, de.lower, de.upper);
+    auto options = benchOptions();
+    options.scaling = cont::ScalingMode::Display;
+    options.ds_max = 0.5;
+    options.max_steps = 20000;
+    runBranches(state, problem, options);
+}
+BENCHMARK(BM_F111A_Wind8_Elevator)->Unit(benchmark::kMillisecond);
 
 void BM_FoldCurve_FoldRich5(benchmark::State& state) {
     auto sys = std::make_shared<FoldRich5>();

@@ -121,8 +121,14 @@ core::BasinJob jobFromOptions(const Arguments& a, const ModelSelection& m) {
         core::MultiStartOptions o;
         o.starts = a.integer("find-equilibria", 64);
         int k = 0;
-        for (const auto& f : core::multiStartEquilibria(*m.system, m.parameters, o))
-            job.classifier.equilibria.push_back({"eq" + std::to_string(k++), f.result.x});
+        for (const auto& f : core::multiStartEquilibria(*m.system, m.parameters, o)) {
+            const std::string label = "eq" + std::to_string(k++);
+            job.classifier.equilibria.push_back({label, f.result.x});
+            // Mirror images are merged by the search; a basin needs both (label eqN_mirror).
+            for (const auto& sym : m.system->symmetries())
+                if (f.has_mirror && (sym.applyToState(f.result.x) - f.result.x).norm() > 1e-9)
+                    job.classifier.equilibria.push_back({label + "_" + sym.name, sym.applyToState(f.result.x)});
+        }
     }
     job.validate(*m.system);
     return job;

@@ -86,17 +86,19 @@ Classification classifyRun(const ControlledSystem& rhs, const SimulationResult& 
         const double d = (x - o.equilibria[k].x).cwiseProduct(w).norm();
         if (d < c.distance) c.distance = d, c.equilibrium = static_cast<int>(k);
     }
+    // State distance first: a run that ends within distance_tol of a known equilibrium is
+    // in its basin even if a lightly damped approach has not met the rate test yet.
+    if (c.equilibrium >= 0 && c.distance < o.distance_tol) {
+        c.kind = AttractorKind::KnownEquilibrium;
+        c.label = o.equilibria[c.equilibrium].label;
+        return c;
+    }
     Vector dz(rhs.dimension());
     rhs(result.t_end, result.z_end, dz);
     const double rate = dz.head(sys.stateCount()).cwiseProduct(w).norm();
     if (rate < o.rate_tol) {
-        if (c.equilibrium >= 0 && c.distance < o.distance_tol) {
-            c.kind = AttractorKind::KnownEquilibrium;
-            c.label = o.equilibria[c.equilibrium].label;
-        } else {
-            c.kind = AttractorKind::OtherEquilibrium;
-            c.label = toString(c.kind);
-        }
+        c.kind = AttractorKind::OtherEquilibrium;
+        c.label = toString(c.kind);
         return c;
     }
     double extent = 0.0;

@@ -102,6 +102,7 @@ DerivedOutputs::DerivedOutputs(const ControlledSystem& rhs,
         }
         add(make("dspin", "1", "1", 1.0, "distance to the spin state (BACTM E.13)"), Kind::Spin, 0);
     }
+    for (const auto& k : kinds_) model_outputs_used_ = model_outputs_used_ || k.kind == Kind::ModelOutput;
     p_.resize(sys.parameterCount());
     commands_.resize(static_cast<Eigen::Index>(rhs.schedule().channels.size()));
     outputs_.resize(static_cast<Eigen::Index>(sys.outputs().size()));
@@ -154,7 +155,8 @@ void DerivedOutputs::evaluate(double t, ConstVectorRef z, ConstVectorRef dz, dou
     const double g = rhs_.kinematics().gravity(rhs_.fixedParameters());
     rhs_.parametersAt(t, z, p_);
     if (commands_.size() > 0) rhs_.commandsAt(t, z, commands_);
-    if (outputs_.size() > 0) sys.evaluateOutputs(z.head(n), p_, outputs_);
+    // Model outputs cost an evaluation; skip them when every one is shadowed by a column.
+    if (model_outputs_used_) sys.evaluateOutputs(z.head(n), p_, outputs_);
     const Eigen::Index aux0 = n + rhs_.actuatorCount();
     for (size_t c = 0; c < kinds_.size(); ++c) {
         const Column& k = kinds_[c];

@@ -208,3 +208,21 @@ TEST(CrossCheck, SlowRampPastAFoldJumpsToTheOtherBranch) {
     // At mu = 1 the only equilibrium is the real root of x^3 - x - 1 = 0 (upper branch).
     EXPECT_NEAR(result.x_end[0], 1.324717957244746, 2e-3);
 }
+
+TEST(Simulator, SpinDistanceIsTheScaledDistanceToTheSpinState) {
+    // BACTM E.13: DSPIN = sqrt(sum ((x_i - s_i) / scale_i)^2); here x = 1 + 0.5 t, s = 3, scale 0.5.
+    PureIntegrator sys;
+    Vector p = sys.defaultParameters();
+    p[0] = 0.5;
+    ControlledSystem rhs(sys, p, {});
+    SimulationOptions o;
+    o.duration = 4.0;
+    o.output_interval = 1.0;
+    o.events.outside_table = false;
+    o.spin = SpinReference{{{"x", 3.0, 0.5}}};
+    const auto r = Simulator(rhs, o).run(sys.defaultState());
+    const int c = r.column("dspin");
+    ASSERT_GE(c, 0);
+    for (size_t i = 0; i < r.sampleCount(); ++i)
+        EXPECT_NEAR(r.at(i, c), std::abs(1.0 + 0.5 * r.times[i] - 3.0) / 0.5, 1e-12);
+}

@@ -75,7 +75,7 @@ private:
     std::vector<Variable> columns_;
     std::vector<Column> kinds_;
     mutable Vector p_, commands_, outputs_;
-    bool turns_available_ = false;
+    bool model_outputs_used_ = false;
 };
 
 }  // namespace spinscape::core

@@ -317,3 +317,35 @@ TEST(OneParameter, BadProblemIsAnInputError) {
 
 }  // namespace
 }  // namespace spinscape::core::continuation
+
+namespace spinscape::core::continuation {
+namespace {
+
+TEST(OneParameter, DetectionLevelsDegradeInStages) {
+    auto sys = testing::cuspSystem();
+    ContinuationProblem problem =
+        makeProblem(sys, "b", testing::vec({-1.0, 0.0}), testing::vec({0.1}), -1.0, 1.0);
+    ContinuationOptions off;
+    off.detection = DetectionLevel::Off;
+    const Branch none = continueBothDirections(problem, off);
+    for (const auto& p : none.points) EXPECT_EQ(p.stability.label, "");
+    for (const auto& sp : none.special_points) EXPECT_EQ(sp.type, SpecialPointType::EP);
+
+    ContinuationOptions detect;
+    detect.detection = DetectionLevel::Detect;
+    detect.compute_eigenvectors = true;
+    const Branch rough = continueBothDirections(problem, detect);
+    int folds = 0;
+    for (const auto& sp : rough.special_points) {
+        if (sp.type != SpecialPointType::LP) continue;
+        ++folds;
+        EXPECT_FALSE(sp.converged);  // detected only: one of the bracketing points
+        EXPECT_EQ(sp.note, "detected only");
+    }
+    EXPECT_EQ(folds, 2);
+    ASSERT_FALSE(rough.points.empty());
+    EXPECT_EQ(rough.points[0].eigenvectors.cols(), 1);
+}
+
+}  // namespace
+}  // namespace spinscape::core::continuation

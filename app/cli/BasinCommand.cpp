@@ -1,6 +1,7 @@
 // spinscape basin: basins of attraction over a 2-D slice of initial states and/or
 // parameters, in parallel; a job file can be split into chunks that run anywhere.
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -127,7 +128,11 @@ core::BasinJob jobFromOptions(const Arguments& a, const ModelSelection& m) {
             // Mirror images are merged by the search; a basin needs both (label eqN_mirror).
             for (const auto& sym : m.system->symmetries())
                 if (f.has_mirror && (sym.applyToState(f.result.x) - f.result.x).norm() > 1e-9)
-                    job.classifier.equilibria.push_back({label + "_" + sym.name, sym.applyToState(f.result.x)});
+                {
+                    std::string name = label + "_" + sym.name;
+                    std::replace(name.begin(), name.end(), ' ', '_');
+                    job.classifier.equilibria.push_back({name, sym.applyToState(f.result.x)});
+                }
         }
     }
     job.validate(*m.system);

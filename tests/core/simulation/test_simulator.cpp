@@ -226,3 +226,43 @@ TEST(Simulator, SpinDistanceIsTheScaledDistanceToTheSpinState) {
     for (size_t i = 0; i < r.sampleCount(); ++i)
         EXPECT_NEAR(r.at(i, c), std::abs(1.0 + 0.5 * r.times[i] - 3.0) / 0.5, 1e-12);
 }
+
+namespace {
+/// An "angles" flight system (alpha, beta, p, q, r states, V a parameter) whose sideslip
+/// grows or decays exponentially: beta' = k beta; the rest is frozen.
+class SideslipModel : public DynamicalSystem {
+public:
+    SideslipModel() {
+        auto angle = [](const char* n, double v) { return Variable{n, "rad", "deg", kDegPerRad, v}; };
+        auto rate = [](const char* n) { return Variable{n, "rad/s", "deg/s", kDegPerRad}; };
+        states_ = {angle("alpha", 0.1), angle("beta", 0.01), rate("p"), rate("q"), rate("r")};
+        parameters_ = {Variable{"k", "1/s", "1/s", 1.0}, Variable{"V", "m/s", "m/s", 1.0, 100.0}};
+    }
+    std::string name() const override { return "sideslip"; }
+    void evaluate(ConstVectorRef x, ConstVectorRef p, VectorRef f) const override {
+        f.setZero();
+        f[1] = p[0] * x[1];
+    }
+};
+}  // namespace
+
+TEST(Departure, WarleyBetaDerivativeCriterionFiresOnDivergenceOnly) {
+    SideslipModel sys;
+    for (double k : {0.2, -0.2}) {
+        Vector p = sys.defaultParameters();
+        p[0] = k;
+        ControlledSystem rhs(sys, p, {});
+        SimulationOptions o;
+        o.duration = 8.0;
+        o.events.beta_derivatives.enabled = true;  // Warley: after 5 s, 0.1 s, 3 samples
+        const auto r = Simulator(rhs, o).run(sys.defaultState());
+        if (k > 0) {
+            // betadot and betaddot both positive: samples 5.0, 5.1, 5.2 -> event at 5.2 s.
+            ASSERT_EQ(r.events.size(), 1u);
+            EXPECT_EQ(r.events[0].name, "beta_derivatives");
+            EXPECT_NEAR(r.events[0].time, 5.2, 1e-9);
+        } else {
+            EXPECT_TRUE(r.events.empty());  // decaying: betadot < 0 < betaddot
+        }
+    }
+}

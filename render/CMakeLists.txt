@@ -26,8 +26,9 @@ set_target_properties(spinscape_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 vtk_module_autoinit(TARGETS spinscape_render MODULES ${VTK_LIBRARIES})
 
 # The GLX shim (fact 3): an OBJECT library so its symbols are compiled into each
-# executable that renders; such executables also need ENABLE_EXPORTS ON. Use
-#   target_link_libraries(<exe> PRIVATE spinscape::render spinscape::render_glx_shim)
+# executable that renders; such executables also need ENABLE_EXPORTS ON. List it FIRST
+# (it carries libOSMesa, which must come before libOpenGL/libGL on the link line):
+#   target_link_libraries(<exe> PRIVATE spinscape::render_glx_shim spinscape::render ...)
 #   set_target_properties(<exe> PROPERTIES ENABLE_EXPORTS ON)
 add_library(spinscape_render_glx_shim OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/glxshim/GlxShim.cpp)
 add_library(spinscape::render_glx_shim ALIAS spinscape_render_glx_shim)

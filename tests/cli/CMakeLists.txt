@@ -8,7 +8,7 @@ target_include_directories(spinscape_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 # render is linked only for readPng (decoding check of written files); the shim keeps any
 # rendering helper usable here too.
 target_link_libraries(spinscape_cli_tests PRIVATE
-  spinscape::render spinscape::render_glx_shim spinscape::core
+  spinscape::render_glx_shim spinscape::render spinscape::core
   GTest::gtest GTest::gtest_main spinscape_warnings)
 set_target_properties(spinscape_cli_tests PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(spinscape_cli_tests PRIVATE

@@ -9,7 +9,7 @@ file(GLOB gui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(spinscape_gui_tests ${gui_test_sources})
 target_include_directories(spinscape_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli)
 target_link_libraries(spinscape_gui_tests PRIVATE
-  spinscape::widgets spinscape::render spinscape::render_glx_shim Qt6::Test
+  spinscape::render_glx_shim spinscape::widgets spinscape::render Qt6::Test
   GTest::gtest spinscape_warnings)
 set_target_properties(spinscape_gui_tests PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(spinscape_gui_tests PRIVATE

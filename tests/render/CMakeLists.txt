@@ -2,7 +2,7 @@
 file(GLOB render_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(spinscape_render_tests ${render_test_sources})
 target_link_libraries(spinscape_render_tests PRIVATE
-  spinscape::render spinscape::render_glx_shim GTest::gtest GTest::gtest_main spinscape_warnings)
+  spinscape::render_glx_shim spinscape::render GTest::gtest GTest::gtest_main spinscape_warnings)
 # The GLX shim's symbols must be exported from the executable (headless-rendering.md, fact 3).
 set_target_properties(spinscape_render_tests PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(spinscape_render_tests PRIVATE

@@ -37,10 +37,14 @@ inline Mask aircraftMask(Scene scene, const Camera& camera, int w, int h) {
     return differenceMask(with, without, 8);
 }
 
-/// The aircraft alone (no body axes: the y axis arrow is deliberately one-sided).
+/// The aircraft alone against the sky gradient, which is left-right symmetric: no body axes
+/// (the y axis arrow is deliberately one-sided) and no ground grid (its lines run at the
+/// heading's angle, and where the grey skin matches the grey ground within the mask
+/// tolerance the mask would get holes that differ left and right).
 inline Scene aircraftOnlyScene(double phi_deg, double theta_deg, double psi_deg) {
     AircraftSceneOptions o = aircraftOptions(phi_deg, theta_deg, psi_deg);
     o.show_body_axes = false;
+    o.show_ground = false;
     return makeAircraftScene(o);
 }
 

@@ -13,10 +13,11 @@ using namespace spinscape::render::testing;
 namespace {
 constexpr int kW = 400;
 constexpr int kH = 300;
-// Mirror IoU of the rear silhouette. At phi = 0 the scene is symmetric up to the mesh's own
-// exact symmetry and rasterisation at the centre line; measured 0.99+ on llvmpipe, 0.97
-// leaves room for anti-aliasing differences. At phi = 30 the wings tilt 30 deg: the mirror
-// overlaps the wings only near the fuselage; measured about 0.5, 0.85 is far from both.
+// Mirror IoU of the rear silhouette (aircraft alone against the sky). At phi = 0 the scene
+// is symmetric up to rasterisation and anti-aliasing at the edges: measured 0.992 on
+// llvmpipe (Mesa 22.3) at 400x300; 0.97 leaves room for another rasteriser. At phi = +-30
+// the wings tilt and the mirror overlaps mostly the fuselage: measured 0.29; 0.85 is far
+// from both.
 constexpr double kSymmetricIoU = 0.97;
 constexpr double kBankedIoUMax = 0.85;
 }  // namespace
@@ -72,7 +73,9 @@ TEST(AircraftRender, RearSilhouetteIsAsymmetricWhenBankedAndTiltsTheRightWay) {
     for (double phi : {30.0, -30.0}) {
         const Attitude a{phi * kDeg, 10 * kDeg, 0};
         const Mask mask = aircraftMask(aircraftOnlyScene(phi, 10, 0), cameraForView(ViewPreset::Rear, a), kW, kH);
-        EXPECT_LT(intersectionOverUnion(mask, mask.mirroredLeftRight()), kBankedIoUMax) << phi;
+        const double iou = intersectionOverUnion(mask, mask.mirroredLeftRight());
+        EXPECT_LT(iou, kBankedIoUMax) << phi;
+        RecordProperty("iou_phi_" + std::to_string(static_cast<int>(phi)), std::to_string(iou));
         const auto [left_row, right_row] = halves(mask);
         // From behind, the right wing is on the image's right; phi > 0 puts it down.
         if (phi > 0)

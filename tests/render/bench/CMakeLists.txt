@@ -4,6 +4,6 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE
-  spinscape::render spinscape::render_glx_shim benchmark::benchmark benchmark::benchmark_main
+  spinscape::render_glx_shim spinscape::render benchmark::benchmark benchmark::benchmark_main
   spinscape_warnings)
 set_target_properties(bench_render PROPERTIES ENABLE_EXPORTS ON)

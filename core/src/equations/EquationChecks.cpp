@@ -49,11 +49,15 @@ double drawBetween(const Variable& v, std::mt19937_64& rng) {
 // Compares one explicit Jacobian block with differences at the loaded point.
 void compareBlock(const Matrix& exact, const Matrix& differenced,
                   const std::vector<NamedExpression>& block, const std::vector<Variable>& columns,
-                  const EquationSpec& spec, const std::string& block_path,
+                  const EquationSpec& spec, const std::string& block_path, const Vector& f,
                   const std::string& where) {
     for (Eigen::Index i = 0; i < exact.rows(); ++i) {
-        const double scale = 1.0 + std::max(exact.row(i).cwiseAbs().maxCoeff(),
-                                            differenced.row(i).cwiseAbs().maxCoeff());
+        // Differencing round-off is ~eps |f_i| / h ~ 3e-13 |f_i|: allow for it when f_i is
+        // large (x' = 1e8 + x) so that a right Jacobian is never rejected.
+        const double scale = 1.0 +
+                             std::max(exact.row(i).cwiseAbs().maxCoeff(),
+                                      differenced.row(i).cwiseAbs().maxCoeff()) +
+                             1e-4 * std::abs(f[i]);
         for (Eigen::Index j = 0; j < exact.cols(); ++j) {
             if (std::abs(exact(i, j) - differenced(i, j)) <= kJacobianTolerance * scale) continue;
             const auto& entry = block[static_cast<std::size_t>(i * exact.cols() + j)];
@@ -223,7 +227,7 @@ void verifyEquationClaims(EquationEvaluator& ev, EquationSpec& spec, std::mt1993
             ev.differencedStateJacobian(differenced);
             if (differenced.allFinite()) {
                 compareBlock(exact, differenced, *spec.jacobian_states, spec.states, spec,
-                             "/jacobian/states", where);
+                             "/jacobian/states", f, where);
             }
         }
         if (ev.hasExplicitParameterJacobian() && m > 0) {
@@ -232,7 +236,7 @@ void verifyEquationClaims(EquationEvaluator& ev, EquationSpec& spec, std::mt1993
                 ev.differencedParameterColumn(k, differenced_p.col(k));
             if (differenced_p.allFinite()) {
                 compareBlock(exact_p, differenced_p, *spec.jacobian_parameters, spec.parameters,
-                             spec, "/jacobian/parameters", where);
+                             spec, "/jacobian/parameters", f, where);
             }
         }
         for (const Symmetry& sym : spec.symmetries) checkSymmetry(sym, ev, spec, x, p, f);

@@ -273,6 +273,17 @@ TEST_F(EquationErrors, WrongExplicitJacobianEntryIsRejected) {
     expectError(doc, {": /jacobian/parameters/x/a: ", "d(x)/d(a) by differences"});
 }
 
+TEST_F(EquationErrors, RightJacobianOfALargeRhsIsAccepted) {
+    // Differencing round-off grows with |f| (~3e-13 |f|); a correct entry must still pass.
+    json doc = validModel();
+    doc["rhs"]["x"] = "1e8 + a*x - y";
+    doc["jacobian"] = json::parse(
+        R"({"states": {"x": {"x": "a", "y": "-1"}, "y": {"x": "1", "y": "-k"}}})");
+    EXPECT_NO_THROW(loadEquationModel(write(doc.dump())));
+    doc["jacobian"]["states"]["x"]["x"] = "a + 1";  // still wrong by far more than round-off
+    expectError(doc, {": /jacobian/states/x/x: ", "'a + 1' gives 2"});
+}
+
 TEST_F(EquationErrors, FalseSymmetryIsRejected) {
     json doc = validModel();
     doc["symmetries"] = json::parse(R"([{"name": "flip-x", "states": {"x": -1}}])");

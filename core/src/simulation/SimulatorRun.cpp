@@ -136,23 +136,7 @@ void Simulator::Monitor::checkBeta(std::vector<SimulationEvent>& found) {
     }
 }
 
-SimulationResult Simulator::run(const Vector& x0) {
-    SimulationResult res;
-    res.columns = outputs_.columns();
-    const size_t nc = res.columns.size();
-    const double t0 = options_.t0, t_end = t0 + options_.duration;
-    Vector z0 = rhs_.initialState(t0, x0);
-    Vector dz(z0.size());
-    rhs_(t0, z0, dz);
-    if (rhs_.kinematics().isFlight()) {
-        FlightState s;
-        FlightRates d;
-        rhs_.flightAt(z0, dz.head(rhs_.modelStateCount()), s, d);
-        outputs_.setInitialHeading(s.psi);
-    }
-    auto integ = makeIntegrator(options_.integrator);
-    integ->reset(rhs_, t0, z0);
-    Monitor mon(rhs_, outputs_, *integ);
+void Simulator::configureMonitor(Monitor& mon, double t0) const {
     const auto& ev = options_.events;
     auto addThreshold = [&](ThresholdEvent spec) {
         const int c = outputs_.column(spec.column);
@@ -173,6 +157,26 @@ SimulationResult Simulator::run(const Vector& x0) {
     if (mon.beta.enabled && (mon.col_beta < 0 || mon.col_betadot < 0))
         throw InputError("events/departure: the beta criterion needs beta and betadot outputs");
     mon.next_beta_check = t0;
+}
+
+SimulationResult Simulator::run(const Vector& x0) {
+    SimulationResult res;
+    res.columns = outputs_.columns();
+    const size_t nc = res.columns.size();
+    const double t0 = options_.t0, t_end = t0 + options_.duration;
+    Vector z0 = rhs_.initialState(t0, x0);
+    Vector dz(z0.size());
+    rhs_(t0, z0, dz);
+    if (rhs_.kinematics().isFlight()) {
+        FlightState s;
+        FlightRates d;
+        rhs_.flightAt(z0, dz.head(rhs_.modelStateCount()), s, d);
+        outputs_.setInitialHeading(s.psi);
+    }
+    auto integ = makeIntegrator(options_.integrator);
+    integ->reset(rhs_, t0, z0);
+    Monitor mon(rhs_, outputs_, *integ);
+    configureMonitor(mon, t0);
 
     std::vector<double> row(nc);
     outputs_.evaluate(t0, z0, dz, row.data());

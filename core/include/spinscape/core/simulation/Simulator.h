@@ -63,6 +63,8 @@ public:
 
 private:
     struct Monitor;
+    /// Compiles the event options into the monitor (InputError for unknown columns).
+    void configureMonitor(Monitor& mon, double t0) const;
     const ControlledSystem& rhs_;
     SimulationOptions options_;
     DerivedOutputs outputs_;

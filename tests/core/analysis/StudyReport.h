@@ -51,4 +51,21 @@ inline std::string specialPoints(const DynamicalSystem& s, const continuation::B
     return o.str();
 }
 
+/// "p=-95.1(S) p=130.2(L)": the shown state and label where the branch crosses parameter value
+/// `at` (display units), by linear interpolation between neighbouring points.
+inline std::string crossings(const DynamicalSystem& s, const continuation::Branch& b, Eigen::Index shown, double at) {
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(1);
+    const Variable& pv = s.parameters()[static_cast<std::size_t>(b.free_parameter)];
+    const Variable& xv = s.states()[static_cast<std::size_t>(shown)];
+    for (std::size_t i = 0; i + 1 < b.points.size(); ++i) {
+        const double a = pv.toDisplay(b.points[i].parameter), c = pv.toDisplay(b.points[i + 1].parameter);
+        if ((a - at) * (c - at) > 0 || a == c || c == at) continue;
+        const double t = (at - a) / (c - a);
+        const double x = xv.toDisplay(b.points[i].state[shown] + t * (b.points[i + 1].state[shown] - b.points[i].state[shown]));
+        o << ' ' << xv.name << '=' << x << '(' << (t < 0.5 ? b.points[i] : b.points[i + 1]).stability.label << ')';
+    }
+    return o.str();
+}
+
 }  // namespace spinscape::core::analysis::test

@@ -87,6 +87,8 @@ TEST_P(AlflexStudy, ReportBranchesAndSpecialPoints) {
                   << "/" << continuation::toString(db.branch.stop_forward) << "): "
                   << test::stabilityRuns(*sys, db.branch, ip) << "\n"
                   << test::specialPoints(*sys, db.branch, ip);
+        for (double at : {0.0, 2.5})
+            std::cout << "  at delta_a = " << at << " deg:" << test::crossings(*sys, db.branch, ip, at) << "\n";
     }
     ASSERT_FALSE(s.result.branches.empty());
     EXPECT_EQ(s.result.branches[0].origin, BranchOrigin::Start);

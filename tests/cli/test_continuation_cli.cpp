@@ -1,0 +1,167 @@
+// `spinscape continue`, `curve` and `map` through the real binary on normal forms with known
+// answers: the fold's LP at mu = 0, the cusp's fold curve 4a^3 + 27b^2 = 0, the cusp's
+// equilibrium counts; bad options give a non-zero exit and one line naming the option.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "ProcessRunner.h"
+
+namespace fs = std::filesystem;
+using spinscape::testing::countLines;
+using spinscape::testing::runProcess;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("spinscape_contcli_" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    return dir / name;
+}
+
+std::vector<std::string> cmd(std::vector<std::string> a) {
+    a.insert(a.begin(), SPINSCAPE_EXE);
+    return a;
+}
+
+/// CSV as header names and rows of cells.
+struct Csv {
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> rows;
+    std::size_t column(const std::string& name) const {
+        for (std::size_t i = 0; i < header.size(); ++i)
+            if (header[i] == name) return i;
+        ADD_FAILURE() << "no column " << name;
+        return 0;
+    }
+};
+
+std::vector<std::string> splitLine(const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string c;
+    while (std::getline(s, c, ',')) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    return cells;
+}
+
+Csv readCsv(const fs::path& p) {
+    std::ifstream in(p);
+    Csv csv;
+    std::string line;
+    std::getline(in, line);
+    csv.header = splitLine(line);
+    while (std::getline(in, line))
+        if (!line.empty()) csv.rows.push_back(splitLine(line));
+    return csv;
+}
+
+nlohmann::json readJson(const fs::path& p) {
+    std::ifstream in(p);
+    return nlohmann::json::parse(in);
+}
+
+TEST(ContinuationCli, FoldLimitPointInCsvAndJson) {
+    const auto csv = scratch("fold.csv"), json = scratch("fold.json");
+    const auto r = runProcess(cmd({"continue", "--model", "fold", "--free", "mu=-1:1", "--start", "default", "--both",
+                                   "--output", csv.string(), "--special", json.string()}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(countLines(r.out), 1) << r.out;
+    EXPECT_NE(r.out.find("LP mu="), std::string::npos) << r.out;
+    const Csv c = readCsv(csv);
+    ASSERT_GT(c.rows.size(), 20u);
+    const auto imu = c.column("mu[1]"), ix = c.column("x[1]"), ist = c.column("stability");
+    c.column("n_unstable_real");
+    c.column("n_unstable_complex");
+    for (const auto& row : c.rows) {
+        const double mu = std::stod(row[imu]), x = std::stod(row[ix]);
+        EXPECT_NEAR(mu - x * x, 0.0, 1e-8);
+        EXPECT_EQ(row[ist], x > 0 ? "S" : "U");  // x' = mu - x^2: x > 0 stable
+    }
+    const auto j = readJson(json);
+    bool lp = false;
+    for (const auto& sp : j.at("special_points"))
+        if (sp.at("type") == "LP") {
+            lp = true;
+            EXPECT_NEAR(sp.at("parameters")[0].get<double>(), 0.0, 1e-8);
+            EXPECT_NEAR(sp.at("state")[0].get<double>(), 0.0, 1e-4);
+            EXPECT_TRUE(sp.at("converged").get<bool>());
+        }
+    EXPECT_TRUE(lp);
+    EXPECT_EQ(j.at("run").at("model"), "fold");
+    EXPECT_TRUE(j.contains("branches"));
+}
+
+TEST(ContinuationCli, CurveFromSavedFoldFollowsTheCuspDiscriminant) {
+    const auto json = scratch("cusp.json"), curve_csv = scratch("cusp-curve.csv");
+    auto r = runProcess(cmd({"continue", "--model", "cusp", "--free", "b=-1:1", "--set", "a=-1", "--start", "default",
+                             "--both", "--special", json.string()}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    r = runProcess(cmd({"curve", "--from", json.string(), "--label", "LP", "--free", "a=-2:0.5", "--output",
+                        curve_csv.string()}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(countLines(r.out), 1) << r.out;
+    const Csv c = readCsv(curve_csv);
+    ASSERT_GT(c.rows.size(), 10u);
+    const auto ia = c.column("a[1]"), ib = c.column("b[1]");
+    for (const auto& row : c.rows) {
+        const double a = std::stod(row[ia]), b = std::stod(row[ib]);
+        EXPECT_NEAR(4 * a * a * a + 27 * b * b, 0.0, 1e-6);
+    }
+}
+
+TEST(ContinuationCli, MapWritesSurfaceAndCuspCounts) {
+    const auto out = scratch("surface.json"), counts = scratch("counts.csv");
+    const auto r = runProcess(cmd({"map", "--model", "cusp", "--free", "b=-1:1", "--over", "a=-2:1.1", "--steps", "7",
+                                   "--lift", "x", "--start", "default", "--output", out.string(), "--counts",
+                                   counts.string(), "--grid", "21x21"}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = readJson(out);
+    EXPECT_GT(j.at("vertices").size(), 50u);
+    EXPECT_GT(j.at("triangles").size(), 50u);
+    const Csv c = readCsv(counts);
+    ASSERT_EQ(c.rows.size(), 21u * 21u);
+    const auto ib = c.column("b[1]"), ia = c.column("a[1]"), in = c.column("count");
+    for (const auto& row : c.rows) {
+        const double a = std::stod(row[ia]), b = std::stod(row[ib]);
+        const double disc = 4 * a * a * a + 27 * b * b;
+        if (std::abs(disc) > 1e-3) EXPECT_EQ(std::stoi(row[in]), disc < 0 ? 3 : 1) << a << " " << b;
+    }
+}
+
+TEST(ContinuationCli, BadOptionsGiveOneLineAndNonZeroExit) {
+    const auto csv = scratch("bad.csv");
+    const std::vector<std::vector<std::string>> bad{
+        {"continue", "--model", "fold", "--free", "nu=-1:1", "--output", csv.string()},
+        {"continue", "--model", "fold", "--free", "mu=1:-1", "--output", csv.string()},
+        {"continue", "--model", "fold", "--free", "mu", "--output", csv.string()},
+        {"continue", "--model", "fold", "--free", "mu=-1:1", "--detection", "sometimes", "--output", csv.string()},
+        {"continue", "--model", "fold", "--free", "mu=-1:1", "--output", "/nonexistent-dir/x.csv"},
+        {"continue", "--model", "nosuchmodel", "--free", "mu=-1:1", "--output", csv.string()},
+        {"curve", "--from", "/nonexistent.json", "--point", "0", "--free", "a=0:1", "--output", csv.string()},
+        {"map", "--model", "cusp", "--free", "b=-1:1", "--over", "b=-1:1", "--lift", "x", "--output", csv.string()},
+        {"map", "--model", "cusp", "--free", "b=-1:1", "--over", "a=-1:1", "--lift", "y", "--output", csv.string()},
+    };
+    for (const auto& a : bad) {
+        const auto r = runProcess(cmd(a));
+        EXPECT_NE(r.exit_code, 0) << a[0] << " " << a[4];
+        EXPECT_EQ(countLines(r.err), 1) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(csv));
+}
+
+TEST(ContinuationCli, HelpDocumentsEveryOptionWithAnExample) {
+    for (const std::string c : {"continue", "curve", "map"}) {
+        const auto r = runProcess(cmd({c, "--help"}));
+        EXPECT_EQ(r.exit_code, 0);
+        EXPECT_NE(r.out.find("Example"), std::string::npos) << c;
+        EXPECT_NE(r.out.find("--free"), std::string::npos) << c;
+        EXPECT_NE(r.out.find("--method"), std::string::npos) << c;
+    }
+}
+
+}  // namespace

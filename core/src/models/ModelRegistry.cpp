@@ -6,6 +6,7 @@
 
 #include "spinscape/core/Error.h"
 #include "spinscape/core/aircraft/AircraftLoader.h"
+#include "spinscape/core/aircraft/F16Aerodynamics.h"
 #include "spinscape/core/aircraft/ModelFileReader.h"
 #include "spinscape/core/equations/EquationModel.h"
 #include "spinscape/core/models/AircraftFormulations.h"
@@ -113,6 +114,7 @@ void registerLinearDerivativeAerodynamics() {
 
 std::unique_ptr<DynamicalSystem> loadModel(const std::string& name_or_path, const std::string& formulation) {
     registerLinearDerivativeAerodynamics();
+    registerF16Aerodynamics();
     const fs::path file = resolve(name_or_path);
     const std::string label = file.filename().string();
     const json root = readJsonFile(file);
@@ -161,7 +163,7 @@ std::vector<ModelInfo> listModels() {
         }
         out.push_back(std::move(info));
     };
-    for (const char* name : {"alflex", "f111a"}) {
+    for (const char* name : {"alflex", "f111a", "f16"}) {
         const fs::path f = resourceDir() / name / (std::string(name) + ".json");
         if (fs::exists(f)) describe(name, f);
     }

@@ -129,7 +129,8 @@ TEST(ContinuationCli, MapWritesSurfaceAndCuspCounts) {
     for (const auto& row : c.rows) {
         const double a = std::stod(row[ia]), b = std::stod(row[ib]);
         const double disc = 4 * a * a * a + 27 * b * b;
-        if (std::abs(disc) > 1e-3) EXPECT_EQ(std::stoi(row[in]), disc < 0 ? 3 : 1) << a << " " << b;
+        if (std::abs(disc) <= 1e-3) continue;  // on the fold curve: a double root
+        EXPECT_EQ(std::stoi(row[in]), disc < 0 ? 3 : 1) << a << " " << b;
     }
 }
 

@@ -53,7 +53,8 @@ int runSession(const std::vector<std::string>& args) {
               << fs::absolute(output_dir).string() << "\n";
 
     int failures = 0;
-    for (const auto& r : executeRuns(session, output_dir, session_path.string(), a.value("only").value_or("")))
+    for (const auto& r : executeRuns(session, output_dir, fs::absolute(session_path).parent_path(),
+                                       session_path.string(), a.value("only").value_or("")))
         if (r.status != 0) ++failures;
     if (!a.has("no-figures") && !a.has("only")) {
         for (const auto& figure : session.figures) {

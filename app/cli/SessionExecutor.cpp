@@ -35,9 +35,9 @@ FigureRenderer& rendererSlot() {
 }  // namespace
 
 std::vector<std::string> commandArguments(const core::SessionRun& run, const fs::path& output_dir,
-                                          const std::string& where) {
+                                          const fs::path& session_dir, const std::string& where) {
     std::vector<std::string> words;
-    static const std::set<std::string> reserved = {"id", "type", "inputs", "outputs", "description"};
+    static const std::set<std::string> reserved = {"id", "type", "inputs", "outputs", "files", "description"};
     for (const auto& [key, value] : run.spec.items()) {
         if (reserved.count(key)) continue;
         const std::string at = where + "/" + key;
@@ -69,11 +69,22 @@ std::vector<std::string> commandArguments(const core::SessionRun& run, const fs:
             words.insert(words.end(), {"--" + key, (output_dir / name).string()});
         }
     }
+    // "files": paths relative to the session file's folder (models, scenarios it ships with).
+    if (run.spec.contains("files")) {
+        const json& files = run.spec["files"];
+        if (!files.is_object()) throw InputError(where + "/files: must be an object");
+        for (const auto& [key, value] : files.items()) {
+            if (!value.is_string()) throw InputError(where + "/files/" + key + ": must be a path");
+            const fs::path path = value.get<std::string>();
+            words.insert(words.end(), {"--" + key, (path.is_absolute() ? path : session_dir / path).string()});
+        }
+    }
     return words;
 }
 
 std::vector<RunReport> executeRuns(const core::Session& session, const fs::path& output_dir,
-                                   const std::string& source, const std::string& only) {
+                                   const fs::path& session_dir, const std::string& source,
+                                   const std::string& only) {
     std::vector<RunReport> reports;
     for (std::size_t i = 0; i < session.runs.size(); ++i) {
         const core::SessionRun& run = session.runs[i];
@@ -85,7 +96,7 @@ std::vector<RunReport> executeRuns(const core::Session& session, const fs::path&
             const CommandSpec* command = CommandRegistry::instance().find(run.type);
             if (!command || run.type == "run")
                 throw InputError(where + "/type: '" + run.type + "' is not a command");
-            const auto words = commandArguments(run, output_dir, where);
+            const auto words = commandArguments(run, output_dir, session_dir, where);
             std::cout << "[" << run.id << "] spinscape " << run.type;
             for (const auto& w : words) std::cout << " " << w;
             std::cout << "\n" << std::flush;

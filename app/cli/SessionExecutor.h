@@ -14,9 +14,12 @@ namespace spinscape::app {
 
 /// Command-line words for one run: {"model": "alflex", "both": true, "set": {"delta_e": 7}}
 /// becomes --model alflex --both --set delta_e=7; "outputs" entries name files that are
-/// placed in output_dir. Throws InputError naming the run's JSON path.
+/// placed in output_dir, "inputs" entries name earlier runs' files there, and "files"
+/// entries are paths relative to session_dir (the session file's folder).
+/// Throws InputError naming the run's JSON path.
 std::vector<std::string> commandArguments(const core::SessionRun& run,
                                           const std::filesystem::path& output_dir,
+                                          const std::filesystem::path& session_dir,
                                           const std::string& where);
 
 struct RunReport {
@@ -30,6 +33,7 @@ struct RunReport {
 /// reported and the others still run; returns one report per run.
 std::vector<RunReport> executeRuns(const core::Session& session,
                                    const std::filesystem::path& output_dir,
+                                   const std::filesystem::path& session_dir,
                                    const std::string& source, const std::string& only = "");
 
 /// Draws a figure of the session into output_dir; set by the figure code (app/gui or

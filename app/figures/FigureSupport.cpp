@@ -1,0 +1,79 @@
+#include "figures/FigureSupport.h"
+
+#include <QApplication>
+#include <cstdlib>
+
+#include "cli/Arguments.h"
+#include "spinscape/core/Error.h"
+#include "spinscape/render/Png.h"
+#include "spinscape/widgets/ImageConversion.h"
+
+namespace spinscape::app::figures {
+
+namespace fs = std::filesystem;
+using core::InputError;
+
+std::string where(const core::SessionFigure& figure) { return "figure '" + figure.id + "'"; }
+
+fs::path runOutput(const core::Session& session, const std::string& run_id, const std::string& key,
+                   const fs::path& output_dir, const std::string& at) {
+    const core::SessionRun* run = session.findRun(run_id);
+    if (!run) throw InputError(at + ": no run '" + run_id + "'");
+    const auto& spec = run->spec;
+    if (!spec.contains("outputs") || !spec["outputs"].contains(key) || !spec["outputs"][key].is_string())
+        throw InputError(at + ": run '" + run_id + "' has no outputs/" + key);
+    const fs::path file = output_dir / spec["outputs"][key].get<std::string>();
+    if (!fs::exists(file))
+        throw InputError(at + ": " + file.string() + " is missing (did run '" + run_id + "' fail?)");
+    return file;
+}
+
+fs::path figureFile(const core::SessionFigure& figure, const fs::path& output_dir) {
+    const fs::path name = stringField(figure, "file", figure.id + ".png");
+    if (name.has_parent_path() || name.is_absolute())
+        throw InputError(where(figure) + ": file: '" + name.string() + "' must be a plain file name");
+    if (name.extension() != ".png") throw InputError(where(figure) + ": file: '" + name.string() + "' must end in .png");
+    return output_dir / name;
+}
+
+std::pair<int, int> figureSize(const core::SessionFigure& figure) {
+    return parseSize(stringField(figure, "size", "800x600"), where(figure) + ": size");
+}
+
+std::string stringField(const core::SessionFigure& figure, const std::string& key, const std::string& fallback) {
+    if (!figure.spec.contains(key)) return fallback;
+    if (!figure.spec[key].is_string()) throw InputError(where(figure) + ": " + key + ": must be a string");
+    return figure.spec[key].get<std::string>();
+}
+
+double numberField(const core::SessionFigure& figure, const std::string& key, double fallback) {
+    if (!figure.spec.contains(key)) return fallback;
+    const auto& v = figure.spec[key];
+    if (!v.is_number() || !std::isfinite(v.get<double>()))
+        throw InputError(where(figure) + ": " + key + ": must be a finite number");
+    return v.get<double>();
+}
+
+std::string runOf(const core::SessionFigure& figure) {
+    const std::string run = stringField(figure, "run");
+    if (run.empty()) throw InputError(where(figure) + ": needs \"run\"");
+    return run;
+}
+
+void ensureQtApplication() {
+    if (QCoreApplication::instance()) return;
+    const char* display = std::getenv("DISPLAY");
+    if ((!display || !*display) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    static int argc = 1;
+    static char name[] = "spinscape";
+    static char* argv[] = {name, nullptr};
+    static QApplication* app = new QApplication(argc, argv);  // reachable for the process life
+    (void)app;
+}
+
+void writeImage(const QImage& image, const fs::path& path) {
+    render::writePng(widgets::fromQImage(image), path);
+}
+
+}  // namespace spinscape::app::figures

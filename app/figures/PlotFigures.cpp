@@ -1,0 +1,160 @@
+// Session plots drawn with QCustomPlot (through widgets::PlotPanel): branch diagrams in the
+// seeds' convention (solid stable, dashed unstable; LP/HB/BP marked) and time histories.
+
+#include <QPen>
+#include <cmath>
+#include <qcustomplot.h>
+
+#include "figures/Figures.h"
+#include "figures/FigureSupport.h"
+#include "spinscape/core/Error.h"
+#include "spinscape/core/io/CsvTable.h"
+#include "spinscape/widgets/PlotPanel.h"
+
+namespace spinscape::app::figures {
+
+namespace fs = std::filesystem;
+using core::InputError;
+
+namespace {
+
+QString axisLabel(const core::CsvTable& table, std::size_t column, const std::string& name) {
+    const std::string unit = table.unitOf(column);
+    return QString::fromStdString(unit.empty() ? name : name + " [" + unit + "]");
+}
+
+QColor colorOf(const std::string& stability) {
+    if (stability == "S") return QColor(25, 140, 60);
+    if (stability.find('U') != std::string::npos) return QColor(200, 40, 35);
+    return QColor(230, 130, 10);  // only oscillatory (L) instabilities
+}
+
+std::vector<fs::path> saved(widgets::PlotPanel& panel, const core::SessionFigure& figure,
+                            const fs::path& output_dir) {
+    const auto [w, h] = figureSize(figure);
+    const fs::path file = figureFile(figure, output_dir);
+    panel.resize(w, h);
+    writeImage(panel.plot()->toPixmap(w, h).toImage(), file);
+    return {file};
+}
+
+// One series per run of equal stability along each branch; the boundary point is shared so
+// the curve stays continuous where stability changes.
+void addBranchSeries(widgets::PlotPanel& panel, const core::CsvTable& table, std::size_t x_col,
+                     std::size_t y_col) {
+    const auto x = table.numbers(x_col);
+    const auto y = table.numbers(y_col);
+    const auto branch_col = table.find("branch");
+    const auto stability_col = table.require("stability");
+    const auto special_col = table.find("special");
+    widgets::PlotSeries current;
+    std::string current_branch, current_stability;
+    auto flush = [&] {
+        if (current.x.size() >= 2) panel.addSeries(current);
+        current.x.clear();
+        current.y.clear();
+    };
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+        const auto& row = table.rows[r];
+        if (special_col && !row[*special_col].empty()) continue;  // marker rows
+        if (!std::isfinite(x[r]) || !std::isfinite(y[r])) continue;
+        const std::string branch = branch_col ? row[*branch_col] : "0";
+        const std::string stability = row[stability_col];
+        if (branch != current_branch) {
+            flush();
+        } else if (stability != current_stability) {
+            const double last_x = current.x.back(), last_y = current.y.back();
+            flush();
+            current.x.push_back(last_x);
+            current.y.push_back(last_y);
+        }
+        current_branch = branch;
+        current_stability = stability;
+        current.color = colorOf(stability);
+        current.dashed = stability != "S";
+        current.name = QString::fromStdString(stability);
+        current.x.push_back(x[r]);
+        current.y.push_back(y[r]);
+    }
+    flush();
+}
+
+void addSpecialPoints(widgets::PlotPanel& panel, const core::CsvTable& table, std::size_t x_col,
+                      std::size_t y_col) {
+    const auto special_col = table.find("special");
+    if (!special_col) return;
+    const auto x = table.numbers(x_col);
+    const auto y = table.numbers(y_col);
+    QCustomPlot* plot = panel.plot();
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+        const std::string& label = table.rows[r][*special_col];
+        if (label.empty() || label == "EP" || !std::isfinite(x[r]) || !std::isfinite(y[r])) continue;
+        widgets::PlotSeries marker;
+        marker.x = {x[r]};
+        marker.y = {y[r]};
+        marker.markers_only = true;
+        marker.color = label == "HB" ? QColor(30, 60, 200) : QColor(0, 0, 0);
+        marker.name = QString::fromStdString(label);
+        panel.addSeries(marker);
+        auto* text = new QCPItemText(plot);
+        text->position->setCoords(x[r], y[r]);
+        text->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
+        text->setText(QString::fromStdString(" " + label));
+        text->setColor(marker.color);
+    }
+}
+
+}  // namespace
+
+std::vector<fs::path> drawBranchPlot(const core::Session& session, const core::SessionFigure& figure,
+                                     const fs::path& output_dir) {
+    ensureQtApplication();
+    const std::string at = where(figure);
+    const auto table = core::readCsv(runOutput(session, runOf(figure), "output", output_dir, at));
+    const std::string x_name = stringField(figure, "x"), y_name = stringField(figure, "y");
+    if (x_name.empty() || y_name.empty()) throw InputError(at + ": needs \"x\" and \"y\" columns");
+    const std::size_t x_col = table.require(x_name), y_col = table.require(y_name);
+    widgets::PlotPanel panel;
+    panel.setTitle(QString::fromStdString(stringField(figure, "title", y_name + " vs " + x_name)));
+    panel.setAxisLabels(axisLabel(table, x_col, x_name), axisLabel(table, y_col, y_name));
+    addBranchSeries(panel, table, x_col, y_col);
+    addSpecialPoints(panel, table, x_col, y_col);
+    if (panel.seriesCount() == 0) throw InputError(at + ": the run's branch has no points to draw");
+    panel.plot()->legend->setVisible(false);
+    return saved(panel, figure, output_dir);
+}
+
+std::vector<fs::path> drawTimePlot(const core::Session& session, const core::SessionFigure& figure,
+                                   const fs::path& output_dir) {
+    ensureQtApplication();
+    const std::string at = where(figure);
+    const auto table = core::readCsv(runOutput(session, runOf(figure), "output", output_dir, at));
+    const std::size_t t_col = table.require("t");
+    std::vector<std::string> names;
+    if (figure.spec.contains("y") && figure.spec["y"].is_array())
+        for (const auto& n : figure.spec["y"]) names.push_back(n.get<std::string>());
+    else
+        names.push_back(stringField(figure, "y"));
+    if (names.empty() || names[0].empty()) throw InputError(at + ": needs \"y\": a column or a list");
+    static const QColor palette[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44),
+                                     QColor(148, 103, 189), QColor(255, 127, 14)};
+    widgets::PlotPanel panel;
+    const auto t = table.numbers(t_col);
+    std::string y_label;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const std::size_t col = table.require(names[i]);
+        widgets::PlotSeries s;
+        s.name = axisLabel(table, col, names[i]);
+        s.x = t;
+        s.y = table.numbers(col);
+        s.color = palette[i % 5];
+        panel.addSeries(s);
+        y_label += (i ? ", " : "") + s.name.toStdString();
+    }
+    panel.setTitle(QString::fromStdString(stringField(figure, "title", "time history")));
+    panel.setAxisLabels(axisLabel(table, t_col, "t"), QString::fromStdString(y_label));
+    panel.plot()->legend->setVisible(names.size() > 1);
+    return saved(panel, figure, output_dir);
+}
+
+}  // namespace spinscape::app::figures

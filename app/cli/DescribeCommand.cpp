@@ -1,6 +1,7 @@
 // spinscape describe: the states, parameters and outputs of a model with units, defaults
 // and ranges (the units the command line uses).
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -18,12 +19,13 @@ nlohmann::json describeVariable(const core::Variable& v) {
             {"max", finite(v.toDisplay(v.upper))}, {"description", v.description}};
 }
 
-std::string line(const core::Variable& v) {
+// name_w/unit_w: the widest name and "[unit]" of the model, so long names are never cut.
+std::string line(const core::Variable& v, size_t name_w, size_t unit_w) {
     std::ostringstream o;
     o.precision(6);
     std::string name = v.name, unit = "[" + v.display_unit + "]";
-    name.resize(14, ' ');
-    unit.resize(10, ' ');
+    name.resize(std::max(name.size(), name_w) + 1, ' ');
+    unit.resize(std::max(unit.size(), unit_w), ' ');
     o << "  " << name << unit << " default " << v.toDisplay(v.default_value);
     if (std::isfinite(v.lower) || std::isfinite(v.upper))
         o << "  range " << v.toDisplay(v.lower) << " .. " << v.toDisplay(v.upper);
@@ -32,9 +34,8 @@ std::string line(const core::Variable& v) {
 }
 
 int runDescribe(const std::vector<std::string>& args) {
-    auto specs = modelOptionSpecs();
-    specs.push_back({"json", false});
-    const Arguments a(args, specs, "describe");
+    // No --set/--state: describe lists the model's defaults, so values would be ignored.
+    const Arguments a(args, {{"model"}, {"formulation"}, {"json", false}}, "describe");
     const ModelSelection m = selectModel(a);
     const auto& s = *m.system;
     if (a.has("json")) {
@@ -57,12 +58,18 @@ int runDescribe(const std::vector<std::string>& args) {
         return 0;
     }
     std::cout << s.name() << (s.hasExactJacobian() ? " (exact Jacobian)" : " (differenced Jacobian)") << "\n";
+    size_t name_w = 0, unit_w = 0;
+    for (const auto* vars : {&s.states(), &s.parameters(), &s.outputs()})
+        for (const auto& v : *vars) {
+            name_w = std::max(name_w, v.name.size());
+            unit_w = std::max(unit_w, v.display_unit.size() + 2);
+        }
     std::cout << "states:\n";
-    for (const auto& v : s.states()) std::cout << line(v) << "\n";
+    for (const auto& v : s.states()) std::cout << line(v, name_w, unit_w) << "\n";
     std::cout << "parameters:\n";
-    for (const auto& v : s.parameters()) std::cout << line(v) << "\n";
+    for (const auto& v : s.parameters()) std::cout << line(v, name_w, unit_w) << "\n";
     if (!s.outputs().empty()) std::cout << "outputs:\n";
-    for (const auto& v : s.outputs()) std::cout << line(v) << "\n";
+    for (const auto& v : s.outputs()) std::cout << line(v, name_w, unit_w) << "\n";
     for (const auto& sym : s.symmetries()) {
         std::cout << "symmetry '" << sym.name << "' negates:";
         for (Eigen::Index i = 0; i < sym.state_signs.size(); ++i)
@@ -79,7 +86,13 @@ const RegisterCommand kRegister(
      std::string("Usage: spinscape describe --model NAME|FILE [--formulation F] [--json]\n\n"
                  "Lists the model's states, parameters and derived outputs with the display units\n"
                  "used by every command-line value, defaults, ranges, and its symmetries.\n") +
-         kModelOptionsHelp + "  --json                 as JSON\n",
+         kModelSelectionHelp +
+         "  --json                 as JSON (name, unit, internal_unit, default, min, max, description;\n"
+         "                         values in the display unit, null for an unbounded range)\n\n"
+         "Examples:\n"
+         "  spinscape describe --model f111a\n"
+         "  spinscape describe --model alflex --formulation alflex7\n"
+         "  spinscape describe --model resources/models/normal_forms/cusp.json --json\n",
      runDescribe});
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include "cli/Command.h"
 #include "cli/ModelOptions.h"
+#include "spinscape/core/io/AtomicFile.h"
 #include "spinscape/core/models/MomentBalance.h"
 
 namespace spinscape::app {
@@ -14,6 +15,8 @@ int runEval(const std::vector<std::string>& args) {
     specs.push_back({"moments", false});
     specs.push_back({"jacobian", false});
     const Arguments a(args, specs, "eval");
+    // Fail on an unwritable --output before any work, and leave no file behind.
+    if (auto out = a.value("output")) core::checkWritable(*out);
     const ModelSelection m = selectModel(a);
     const auto& s = *m.system;
     core::Vector f(s.stateCount());
@@ -65,7 +68,13 @@ const RegisterCommand kRegister(
          "  --moments              add the moment balance (pdot, qdot, rdot split into inertial,\n"
          "                         aerodynamic and control terms; Jahnke 1998 figs 3, 6, 8)\n"
          "  --jacobian             add df/dx (internal units: SI, rad)\n"
-         "  --output FILE          write the JSON to FILE (atomically) instead of stdout\n",
+         "  --output FILE          write the JSON to FILE (atomically) instead of stdout;\n"
+         "                         an unwritable FILE fails first (exit 2) and leaves no file\n\n"
+         "Rates are in the state's display unit per second (alpha_dot[deg/s], p_dot[deg/s^2],\n"
+         "V_dot[ft/s^2] for f111a). Exit status 2 on bad input (one line on stderr).\n\n"
+         "Examples:\n"
+         "  spinscape eval --model alflex --state alpha=10 --set delta_e=5\n"
+         "  spinscape eval --model f111a --set V=500 --set h=20000 --moments --output f.json\n",
      runEval});
 
 }  // namespace

@@ -1,9 +1,13 @@
 #include "cli/ModelOptions.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "spinscape/core/Error.h"
+#include "spinscape/core/equations/EquationJson.h"
 #include "spinscape/core/io/AtomicFile.h"
 #include "spinscape/core/models/ModelRegistry.h"
 
@@ -19,17 +23,44 @@ std::vector<OptionSpec> modelOptionSpecs() {
     return {{"model"}, {"formulation"}, {"set", true, true}, {"state", true, true}};
 }
 
-const char* const kModelOptionsHelp =
-    "  --model NAME|FILE      built-in model (spinscape models) or a model file\n"
-    "  --formulation F        e.g. wind8 (default), body12, wind6, wind5; alflex5, alflex7\n"
-    "  --set NAME=VALUE       a parameter (or a state) in display units; repeatable\n"
-    "  --state NAME=VALUE     a state in display units; repeatable\n";
+#define SPINSCAPE_MODEL_SELECTION_HELP \
+    "  --model NAME|FILE      built-in model (spinscape models lists them) or a model file path,\n" \
+    "                         e.g. --model f111a, --model resources/models/normal_forms/cusp.json\n" \
+    "  --formulation F        aircraft: wind8 (default), body12, wind6, wind5; alflex: alflex5\n" \
+    "                         (default), alflex7; none for equation models. e.g. --formulation wind6\n"
+
+#define SPINSCAPE_MODEL_VALUES_HELP \
+    "  --set NAME=VALUE       a parameter (or a state) in its display unit: angles deg, rates deg/s,\n" \
+    "                         speeds and lengths in the model file's units (ft/s, ft for f111a);\n" \
+    "                         `spinscape describe` lists names and units. Repeatable,\n" \
+    "                         e.g. --set delta_e=5 (deg) --set h=20000 (ft) --set V=500 (ft/s)\n" \
+    "  --state NAME=VALUE     a state only, same units; repeatable, e.g. --state alpha=10 (deg)\n"
+
+const char* const kModelSelectionHelp = SPINSCAPE_MODEL_SELECTION_HELP;
+const char* const kModelValuesHelp = SPINSCAPE_MODEL_VALUES_HELP;
+const char* const kModelOptionsHelp = SPINSCAPE_MODEL_SELECTION_HELP SPINSCAPE_MODEL_VALUES_HELP;
 
 namespace {
 std::string names(const std::vector<core::Variable>& vars) {
     std::string s;
-    for (const auto& v : vars) s += (s.empty() ? "" : ", ") + v.name;
+    for (const auto& v : vars) s.append(s.empty() ? "" : ", ").append(v.name);
     return s;
+}
+
+// A model given by path (loadModel's rule: contains '/' or ends in .json) is parsed once
+// here so a syntax error reads "PATH:LINE:COLUMN: malformed JSON: ..." with the path as
+// typed, the form editors jump to; loadModel's own message names only the file name.
+// A missing file is left to loadModel, which says so.
+void checkModelFileSyntax(const std::string& model) {
+    const bool looks_like_path =
+        model.find('/') != std::string::npos || (model.size() > 5 && model.ends_with(".json"));
+    std::error_code ec;
+    if (!looks_like_path || !std::filesystem::is_regular_file(model, ec)) return;
+    std::ifstream in(model, std::ios::binary);
+    if (!in) return;
+    std::ostringstream text;
+    text << in.rdbuf();
+    core::parseJsonDocument(text.str(), model);
 }
 }  // namespace
 
@@ -59,6 +90,7 @@ ModelSelection selectModel(const Arguments& args) {
     ModelSelection s;
     s.model = args.required("model");
     s.formulation = args.value("formulation").value_or("");
+    checkModelFileSyntax(s.model);
     s.system = std::shared_ptr<const core::DynamicalSystem>(core::loadModel(s.model, s.formulation));
     s.state = s.system->defaultState();
     s.parameters = s.system->defaultParameters();
@@ -82,9 +114,14 @@ nlohmann::json namedValues(const std::vector<core::Variable>& vars, const core::
 
 nlohmann::json namedRates(const std::vector<core::Variable>& states, const core::Vector& f) {
     nlohmann::json j = nlohmann::json::object();
-    for (size_t i = 0; i < states.size(); ++i)
-        j[states[i].name + "_dot[" + states[i].display_unit + "/s]"] =
+    for (size_t i = 0; i < states.size(); ++i) {
+        // "deg/s" per second is "deg/s^2", not "deg/s/s".
+        const std::string& u = states[i].display_unit;
+        const bool per_s = u.size() > 2 && u.compare(u.size() - 2, 2, "/s") == 0;
+        const std::string rate_unit = per_s ? u + "^2" : (u == "1" ? "1/s" : u + "/s");
+        j[states[i].name + "_dot[" + rate_unit + "]"] =
             states[i].toDisplay(f[static_cast<Eigen::Index>(i)]);
+    }
     return j;
 }
 

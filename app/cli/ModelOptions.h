@@ -29,7 +29,11 @@ struct ModelSelection {
 
 /// --model, --formulation, --set (repeatable), --state (repeatable).
 std::vector<OptionSpec> modelOptionSpecs();
-/// Help lines for those options.
+/// Help lines for --model and --formulation (with examples).
+extern const char* const kModelSelectionHelp;
+/// Help lines for --set and --state (units and examples).
+extern const char* const kModelValuesHelp;
+/// Both of the above.
 extern const char* const kModelOptionsHelp;
 
 /// Loads --model (required) under --formulation and applies --set and --state. Throws

@@ -64,8 +64,10 @@ int runTrim(const std::vector<std::string>& args) {
             throw InputError("--multistart searches general equilibria: use --condition equilibrium");
         core::MultiStartOptions o;
         o.starts = a.integer("multistart", 64);
-        o.seed = static_cast<unsigned>(a.integer("seed", 1));
+        const int seed = a.integer("seed", 1);
         if (o.starts < 1) throw InputError("--multistart: needs at least 1 start");
+        if (seed < 0) throw InputError("--seed: '" + *a.value("seed") + "' must be >= 0");
+        o.seed = static_cast<unsigned>(seed);
         const auto found = core::multiStartEquilibria(*m.system, m.parameters, o);
         j["equilibria"] = nlohmann::json::array();
         for (const auto& f : found) {
@@ -94,22 +96,35 @@ const RegisterCommand kRegister(
          "Solves f(x, p) = 0 with the condition's equations by Levenberg-Marquardt and prints JSON:\n"
          "status (converged, not converged, singular, out of limits), reason, residual norm,\n"
          "Jacobian condition number, iterations, state, parameters, outputs, eigenvalues.\n"
-         "Exit status 1 when the trim did not converge (the JSON is still written).\n\n"
-         "Conditions:\n"
+         "Exit status 1 when the trim did not converge (the JSON is still written, the reason is\n"
+         "one line on stderr); 2 on bad input (one line on stderr, no output file).\n\n"
+         "Conditions (--condition C, default equilibrium):\n"
          "  level        straight and level at V (--set V=...) and h (--set h=...): solves alpha,\n"
          "               theta, delta_e, thrust (and beta, delta_a, delta_r) - wind8\n"
          "  climb        the same at --gamma DEG (negative: descent)\n"
          "  turn         coordinated (beta = 0) level turn at --bank DEG or --load-factor N - wind8\n"
          "  roll         steady roll about the velocity vector at --roll-rate DEG/S, beta = 0,\n"
          "               solving delta_a, delta_r - wind5 or wind6 (g = 0)\n"
-         "  equilibrium  f = 0 from the given state (default), any model; --free NAME adds a\n"
-         "               parameter to the unknowns; --multistart N searches from N random starts\n"
-         "               and merges duplicates and mirror images (--seed S)\n\n") +
+         "  equilibrium  f = 0 from the given state, any model\n\n"
+         "Options:\n") +
          kModelOptionsHelp +
-         "  --output FILE          write the JSON to FILE (atomically) instead of stdout\n\n"
+         "  --condition C          level, climb, turn, roll or equilibrium (above), e.g. --condition level\n"
+         "  --gamma DEG            climb: flight-path angle in deg (+ up), e.g. --gamma 3\n"
+         "  --bank DEG             turn: bank angle in deg (+ right wing down), e.g. --bank 30\n"
+         "  --load-factor N        turn: load factor n = 1/cos(bank), dimensionless, e.g. --load-factor 2\n"
+         "  --roll-rate DEG/S      roll: rate about the velocity vector in deg/s, e.g. --roll-rate 60\n"
+         "  --free NAME            equilibrium: also solve for parameter NAME; repeatable,\n"
+         "                         e.g. --free delta_e\n"
+         "  --multistart N         equilibrium: search from N random starts (whole number >= 1), merging\n"
+         "                         duplicates and mirror images, e.g. --multistart 64\n"
+         "  --seed S               random seed of --multistart (whole number >= 0, default 1)\n"
+         "  --output FILE          write the JSON to FILE (atomically) instead of stdout; an\n"
+         "                         unwritable FILE fails first (exit 2) and leaves no file\n\n"
          "Examples:\n"
          "  spinscape trim --model f111a --condition level --set h=20000 --set V=500\n"
-         "  spinscape trim --model alflex --condition equilibrium --set delta_e=7 --set delta_a=0\n",
+         "  spinscape trim --model f111a --condition turn --bank 30 --set h=20000 --set V=500\n"
+         "  spinscape trim --model alflex --condition equilibrium --set delta_e=7 --set delta_a=0\n"
+         "  spinscape trim --model alflex --multistart 64 --seed 3 --set delta_e=7 --output eq.json\n",
      runTrim});
 
 }  // namespace

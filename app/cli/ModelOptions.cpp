@@ -62,6 +62,18 @@ void checkModelFileSyntax(const std::string& model) {
     text << in.rdbuf();
     core::parseJsonDocument(text.str(), model);
 }
+
+// The internal value of a display value, refused outside the variable's declared range
+// (e.g. V = -5 ft/s, delta_e beyond its stop): the model is not valid there.
+double inRange(const core::Variable& v, double display, const std::string& what) {
+    const double internal = v.fromDisplay(display);
+    if (internal >= v.lower && internal <= v.upper) return internal;
+    std::ostringstream o;
+    o.precision(6);
+    o << what << ": " << v.name << " must be in [" << v.toDisplay(v.lower) << ", " << v.toDisplay(v.upper)
+      << "] " << v.display_unit;
+    throw InputError(o.str());
+}
 }  // namespace
 
 void applyAssignment(const core::DynamicalSystem& system, const std::string& text,
@@ -70,13 +82,13 @@ void applyAssignment(const core::DynamicalSystem& system, const std::string& tex
     const auto [name, value] = parseAssignment(text, option);
     if (allow_parameters) {
         if (auto k = system.parameterIndex(name)) {
-            p[*k] = system.parameters()[static_cast<size_t>(*k)].fromDisplay(value);
+            p[*k] = inRange(system.parameters()[static_cast<size_t>(*k)], value, option + " " + text);
             if (name_out) *name_out = name;
             return;
         }
     }
     if (auto i = system.stateIndex(name)) {
-        x[*i] = system.states()[static_cast<size_t>(*i)].fromDisplay(value);
+        x[*i] = inRange(system.states()[static_cast<size_t>(*i)], value, option + " " + text);
         if (name_out) *name_out = name;
         return;
     }

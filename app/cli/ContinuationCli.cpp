@@ -192,11 +192,13 @@ std::string describeSpecialPoint(const core::DynamicalSystem& s, const cont::Spe
                                  Eigen::Index free, Eigen::Index shown_state) {
     std::ostringstream o;
     const core::Variable& v = s.parameters()[static_cast<std::size_t>(free)];
+    // Dimensionless units ("1") are not printed.
+    const auto unit = [](const std::string& u) { return u == "1" || u.empty() ? std::string() : " " + u; };
     o << cont::label(sp.type) << ' ' << v.name << '=' << shortNumber(v.toDisplay(sp.parameters[free]))
-      << ' ' << v.display_unit;
+      << unit(v.display_unit);
     if (shown_state >= 0 && shown_state < sp.state.size()) {
         const core::Variable& x = s.states()[static_cast<std::size_t>(shown_state)];
-        o << ' ' << x.name << '=' << shortNumber(x.toDisplay(sp.state[shown_state])) << ' ' << x.display_unit;
+        o << ' ' << x.name << '=' << shortNumber(x.toDisplay(sp.state[shown_state])) << unit(x.display_unit);
     }
     if (!sp.converged) o << " (not located)";
     return o.str();

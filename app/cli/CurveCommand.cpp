@@ -153,8 +153,9 @@ int run(const std::vector<std::string>& argv) {
     std::size_t shown = 0;
     for (const auto& c : curve.special_points) {
         if (c.type == cont::SpecialPointType::EP) continue;
+        const core::Variable& v2 = sys.parameters()[static_cast<std::size_t>(second.index)];
         o << (shown++ ? "; " : ": ") << describeSpecialPoint(sys, c, first.index) << ' ' << second.name << '='
-          << shortNumber(sys.parameters()[static_cast<std::size_t>(second.index)].toDisplay(c.parameters[second.index]));
+          << shortNumber(v2.toDisplay(c.parameters[second.index])) << (v2.display_unit == "1" ? "" : " " + v2.display_unit);
     }
     o << " (stop: " << cont::toString(curve.stop_backward) << "/" << cont::toString(curve.stop_forward) << ")";
     std::cout << o.str() << "\n";

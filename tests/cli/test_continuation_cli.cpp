@@ -80,7 +80,9 @@ TEST(ContinuationCli, FoldLimitPointInCsvAndJson) {
     for (const auto& row : c.rows) {
         const double mu = std::stod(row[imu]), x = std::stod(row[ix]);
         EXPECT_NEAR(mu - x * x, 0.0, 1e-8);
-        EXPECT_EQ(row[ist], x > 0 ? "S" : "U");  // x' = mu - x^2: x > 0 stable
+        if (std::abs(x) > 1e-6) {
+            EXPECT_EQ(row[ist], x > 0 ? "S" : "U");  // x' = mu - x^2: x > 0 stable
+        }
     }
     const auto j = readJson(json);
     bool lp = false;

@@ -15,6 +15,7 @@ int runEval(const std::vector<std::string>& args) {
     specs.push_back({"moments", false});
     specs.push_back({"jacobian", false});
     const Arguments a(args, specs, "eval");
+    rejectPositionals(a);
     // Fail on an unwritable --output before any work, and leave no file behind.
     if (auto out = a.value("output")) core::checkWritable(*out);
     const ModelSelection m = selectModel(a);
@@ -65,9 +66,10 @@ const RegisterCommand kRegister(
                  "JSON: the state, parameters, the rates f (display units per second), the derived\n"
                  "outputs and whether an aerodynamic table was left.\n") +
          kModelOptionsHelp +
-         "  --moments              add the moment balance (pdot, qdot, rdot split into inertial,\n"
-         "                         aerodynamic and control terms; Jahnke 1998 figs 3, 6, 8)\n"
-         "  --jacobian             add df/dx (internal units: SI, rad)\n"
+         "  --moments              add the moment balance: pdot, qdot, rdot in deg/s^2 split into\n"
+         "                         inertial, aerodynamic and control terms (Jahnke 1998 figs 3, 6, 8)\n"
+         "  --jacobian             add df/dx in internal units (SI, rad; row i, column k:\n"
+         "                         (unit of x_i)/s per unit of x_k)\n"
          "  --output FILE          write the JSON to FILE (atomically) instead of stdout;\n"
          "                         an unwritable FILE fails first (exit 2) and leaves no file\n\n"
          "Rates are in the state's display unit per second (alpha_dot[deg/s], p_dot[deg/s^2],\n"

@@ -32,7 +32,8 @@ std::vector<OptionSpec> modelOptionSpecs() {
 #define SPINSCAPE_MODEL_VALUES_HELP \
     "  --set NAME=VALUE       a parameter (or a state) in its display unit: angles deg, rates deg/s,\n" \
     "                         speeds and lengths in the model file's units (ft/s, ft for f111a);\n" \
-    "                         `spinscape describe` lists names and units. Repeatable,\n" \
+    "                         `spinscape describe` lists names, units and the allowed ranges\n" \
+    "                         (a value outside is refused). Repeatable,\n" \
     "                         e.g. --set delta_e=5 (deg) --set h=20000 (ft) --set V=500 (ft/s)\n" \
     "  --state NAME=VALUE     a state only, same units; repeatable, e.g. --state alpha=10 (deg)\n"
 
@@ -96,6 +97,11 @@ void applyAssignment(const core::DynamicalSystem& system, const std::string& tex
                      (allow_parameters ? "parameter or state" : "state") + " of " + system.name() +
                      (allow_parameters ? " (parameters: " + names(system.parameters()) + "; " : " (") +
                      "states: " + names(system.states()) + ")");
+}
+
+void rejectPositionals(const Arguments& args) {
+    if (!args.positionals().empty())
+        throw InputError("unexpected argument '" + args.positionals().front() + "' (see --help)");
 }
 
 ModelSelection selectModel(const Arguments& args) {

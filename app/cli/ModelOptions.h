@@ -36,6 +36,10 @@ extern const char* const kModelValuesHelp;
 /// Both of the above.
 extern const char* const kModelOptionsHelp;
 
+/// Throws InputError "unexpected argument 'X' (see --help)" for a word that is not an
+/// option, e.g. "V=500" after "--set h=20000" with the second --set forgotten.
+void rejectPositionals(const Arguments& args);
+
 /// Loads --model (required) under --formulation and applies --set and --state. Throws
 /// InputError naming the option and the unknown name (listing the candidates) or bad value.
 ModelSelection selectModel(const Arguments& args);

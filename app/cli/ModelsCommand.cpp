@@ -6,6 +6,7 @@
 
 #include "cli/Arguments.h"
 #include "cli/Command.h"
+#include "cli/ModelOptions.h"
 #include "spinscape/core/models/ModelRegistry.h"
 
 namespace spinscape::app {
@@ -13,6 +14,7 @@ namespace {
 
 int runModels(const std::vector<std::string>& args) {
     const Arguments a(args, {{"json", false}}, "models");
+    rejectPositionals(a);
     const auto models = core::listModels();
     if (a.has("json")) {
         nlohmann::json j = nlohmann::json::array();

@@ -53,6 +53,7 @@ int runTrim(const std::vector<std::string>& args) {
         specs.push_back({o});
     specs.push_back({"free", true, true});
     const Arguments a(args, specs, "trim");
+    rejectPositionals(a);
     if (auto out = a.value("output")) core::checkWritable(*out);
     const ModelSelection m = selectModel(a);
     const core::TrimSpec spec = specFrom(a, m);

@@ -179,6 +179,10 @@ TEST(ModelCli, BadInputIsOneLineAndExitsTwo) {
     expectInputError({"trim", "--model", "alflex", "--multistart", "0"}, "--multistart");
     expectInputError({"describe", "--model", "alflex", "--set", "delta_e=1"}, "--set");
     expectInputError({"models", "--bogus"}, "--bogus");
+    // A forgotten "--set" must not drop the value silently.
+    expectInputError({"trim", "--model", "f111a", "--condition", "level", "--set", "h=20000", "V=500"},
+                     "unexpected argument 'V=500'");
+    expectInputError({"describe", "f111a"}, "unexpected argument 'f111a'");
 }
 
 TEST(ModelCli, FailedCommandsLeaveNoOutputFile) {

@@ -67,6 +67,7 @@ void MainWindow::createDocks() {
     session_dock_ = dock(tr("Session / Branches"), "sessionDock", session_tree_, Qt::LeftDockWidgetArea);
     controls_dock_ = dock(tr("View"), "viewDock", controls_, Qt::LeftDockWidgetArea);
     plot_dock_ = dock(tr("Plot"), "plotDock", plot_, Qt::BottomDockWidgetArea);
+    resizeDocks({plot_dock_}, {260}, Qt::Vertical);  // room for axis labels with units
 }
 
 void MainWindow::createMenus() {

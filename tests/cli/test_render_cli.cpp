@@ -93,7 +93,7 @@ TEST(RenderCli, HelpDocumentsEveryOption) {
 
 struct BadInput {
     const char* name;
-    std::vector<std::string> args;  // --output is appended unless the case sets its own
+    std::vector<std::string> args;  // --output is put first unless the case sets its own
     const char* expected_in_message;
 };
 
@@ -105,10 +105,7 @@ TEST_P(RenderCliBadInput, FailsWithOneLineAndNoFile) {
     const fs::path out = scratch(std::string("bad_") + c.name + ".png");
     fs::remove(out);
     const bool own_output = std::find(args.begin(), args.end(), "--output") != args.end();
-    if (!own_output) {
-        args.push_back("--output");
-        args.push_back(out.string());
-    }
+    if (!own_output) args.insert(args.begin(), {"--output", out.string()});  // first: a case may end in a bare option
     const auto r = runProcess(renderArgs(args));
     EXPECT_NE(r.exit_code, 0);
     EXPECT_NE(r.exit_code, -1) << "timed out";

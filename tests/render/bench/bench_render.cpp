@@ -29,7 +29,9 @@ void BM_HeadlessPng800x600(benchmark::State& state) {
     }
     std::filesystem::remove(path);
 }
-BENCHMARK(BM_HeadlessPng800x600)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+// Wall-clock time: llvmpipe rasterises on worker threads, so main-thread CPU time is not
+// the frame time.
+BENCHMARK(BM_HeadlessPng800x600)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
 void orbit(benchmark::State& state, int w, int h) {
     AircraftSceneOptions o;
@@ -48,7 +50,7 @@ void orbit(benchmark::State& state, int w, int h) {
 
 void BM_OrbitFrame800x600(benchmark::State& state) { orbit(state, 800, 600); }
 void BM_OrbitFrame400x300(benchmark::State& state) { orbit(state, 400, 300); }
-BENCHMARK(BM_OrbitFrame800x600)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK(BM_OrbitFrame400x300)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_OrbitFrame800x600)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
+BENCHMARK(BM_OrbitFrame400x300)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
 }  // namespace

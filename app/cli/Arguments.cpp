@@ -36,8 +36,8 @@ Arguments::Arguments(const std::vector<std::string>& args, const std::vector<Opt
         if (spec->takes_value) {
             if (inline_value) {
                 v = *inline_value;
-            } else if (i + 1 < args.size()) {
-                v = args[++i];
+            } else if (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) {
+                v = args[++i];  // a value may start with '-' (negative numbers), not "--"
             } else {
                 throw InputError("option --" + name + " needs a value");
             }

@@ -5,7 +5,14 @@
 #include <filesystem>
 #include <vector>
 
+#include "spinscape/core/io/CsvTable.h"
 #include "spinscape/core/session/Session.h"
+#include "spinscape/render/Attitude.h"
+#include "spinscape/render/SurfaceScene.h"
+
+namespace spinscape::widgets {
+class PlotPanel;
+}
 
 namespace spinscape::app::figures {
 
@@ -15,6 +22,27 @@ Files drawTimePlot(const core::Session&, const core::SessionFigure&, const std::
 Files drawAircraft(const core::Session&, const core::SessionFigure&, const std::filesystem::path&);
 Files drawAttitudeFrames(const core::Session&, const core::SessionFigure&, const std::filesystem::path&);
 Files drawSurface(const core::Session&, const core::SessionFigure&, const std::filesystem::path&);
+
+// The pieces the workstation shows live (the same drawing as the PNG figures).
+
+/// Branch diagram of a continuation CSV: one series per stretch of equal stability (solid
+/// stable, dashed unstable), LP/HB/BP marked. Replaces the panel's contents.
+void plotBranches(widgets::PlotPanel& panel, const core::CsvTable& table, const std::string& x,
+                  const std::string& y, const std::string& title = "");
+/// Time history columns of a simulation CSV against t.
+void plotTimeSeries(widgets::PlotPanel& panel, const core::CsvTable& table,
+                    const std::vector<std::string>& columns, const std::string& title = "");
+/// The "y" of a time-plot figure: one column name or a list.
+std::vector<std::string> timePlotColumns(const core::SessionFigure& figure);
+
+/// Attitude samples of a simulation CSV (display units; missing angles are 0).
+struct AttitudeHistory {
+    std::vector<double> t, phi, theta, psi;
+    render::Attitude at(double time) const;  ///< nearest sample
+};
+AttitudeHistory attitudeHistory(const core::CsvTable& table);
+/// An equilibrium-surface JSON written by `spinscape map`, as scene data.
+render::SurfaceSceneData readSurfaceFile(const std::filesystem::path& path);
 
 /// Dispatches on figure.type; InputError for an unknown type listing the known ones.
 Files drawFigure(const core::Session&, const core::SessionFigure&, const std::filesystem::path&);

@@ -106,40 +106,25 @@ void addSpecialPoints(widgets::PlotPanel& panel, const core::CsvTable& table, st
 
 }  // namespace
 
-std::vector<fs::path> drawBranchPlot(const core::Session& session, const core::SessionFigure& figure,
-                                     const fs::path& output_dir) {
-    ensureQtApplication();
-    const std::string at = where(figure);
-    const auto table = core::readCsv(runOutput(session, runOf(figure), "output", output_dir, at));
-    const std::string x_name = stringField(figure, "x"), y_name = stringField(figure, "y");
-    if (x_name.empty() || y_name.empty()) throw InputError(at + ": needs \"x\" and \"y\" columns");
+void plotBranches(widgets::PlotPanel& panel, const core::CsvTable& table, const std::string& x_name,
+                  const std::string& y_name, const std::string& title) {
     const std::size_t x_col = table.require(x_name), y_col = table.require(y_name);
-    widgets::PlotPanel panel;
-    panel.setTitle(QString::fromStdString(stringField(figure, "title", y_name + " vs " + x_name)));
+    panel.clear();
+    panel.setTitle(QString::fromStdString(title.empty() ? y_name + " vs " + x_name : title));
     panel.setAxisLabels(axisLabel(table, x_col, x_name), axisLabel(table, y_col, y_name));
     addBranchSeries(panel, table, x_col, y_col);
     addSpecialPoints(panel, table, x_col, y_col);
-    if (panel.seriesCount() == 0) throw InputError(at + ": the run's branch has no points to draw");
     panel.plot()->legend->setVisible(false);
-    return saved(panel, figure, output_dir);
+    panel.plot()->replot();
 }
 
-std::vector<fs::path> drawTimePlot(const core::Session& session, const core::SessionFigure& figure,
-                                   const fs::path& output_dir) {
-    ensureQtApplication();
-    const std::string at = where(figure);
-    const auto table = core::readCsv(runOutput(session, runOf(figure), "output", output_dir, at));
-    const std::size_t t_col = table.require("t");
-    std::vector<std::string> names;
-    if (figure.spec.contains("y") && figure.spec["y"].is_array())
-        for (const auto& n : figure.spec["y"]) names.push_back(n.get<std::string>());
-    else
-        names.push_back(stringField(figure, "y"));
-    if (names.empty() || names[0].empty()) throw InputError(at + ": needs \"y\": a column or a list");
+void plotTimeSeries(widgets::PlotPanel& panel, const core::CsvTable& table,
+                    const std::vector<std::string>& names, const std::string& title) {
     static const QColor palette[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44),
                                      QColor(148, 103, 189), QColor(255, 127, 14)};
-    widgets::PlotPanel panel;
+    const std::size_t t_col = table.require("t");
     const auto t = table.numbers(t_col);
+    panel.clear();
     std::string y_label;
     for (std::size_t i = 0; i < names.size(); ++i) {
         const std::size_t col = table.require(names[i]);
@@ -151,9 +136,45 @@ std::vector<fs::path> drawTimePlot(const core::Session& session, const core::Ses
         panel.addSeries(s);
         y_label += (i ? ", " : "") + s.name.toStdString();
     }
-    panel.setTitle(QString::fromStdString(stringField(figure, "title", "time history")));
+    panel.setTitle(QString::fromStdString(title.empty() ? "time history" : title));
     panel.setAxisLabels(axisLabel(table, t_col, "t"), QString::fromStdString(y_label));
     panel.plot()->legend->setVisible(names.size() > 1);
+    panel.plot()->replot();
+}
+
+std::vector<std::string> timePlotColumns(const core::SessionFigure& figure) {
+    std::vector<std::string> names;
+    if (figure.spec.contains("y") && figure.spec["y"].is_array()) {
+        for (const auto& n : figure.spec["y"]) {
+            if (!n.is_string()) throw InputError(where(figure) + ": y: must list column names");
+            names.push_back(n.get<std::string>());
+        }
+    } else {
+        names.push_back(stringField(figure, "y"));
+    }
+    if (names.empty() || names[0].empty()) throw InputError(where(figure) + ": needs \"y\": a column or a list");
+    return names;
+}
+
+std::vector<fs::path> drawBranchPlot(const core::Session& session, const core::SessionFigure& figure,
+                                     const fs::path& output_dir) {
+    ensureQtApplication();
+    const std::string at = where(figure);
+    const auto table = core::readCsv(runOutput(session, runOf(figure), "output", output_dir, at));
+    const std::string x_name = stringField(figure, "x"), y_name = stringField(figure, "y");
+    if (x_name.empty() || y_name.empty()) throw InputError(at + ": needs \"x\" and \"y\" columns");
+    widgets::PlotPanel panel;
+    plotBranches(panel, table, x_name, y_name, stringField(figure, "title"));
+    if (panel.seriesCount() == 0) throw InputError(at + ": the run's branch has no points to draw");
+    return saved(panel, figure, output_dir);
+}
+
+std::vector<fs::path> drawTimePlot(const core::Session& session, const core::SessionFigure& figure,
+                                   const fs::path& output_dir) {
+    ensureQtApplication();
+    const auto table = core::readCsv(runOutput(session, runOf(figure), "output", output_dir, where(figure)));
+    widgets::PlotPanel panel;
+    plotTimeSeries(panel, table, timePlotColumns(figure), stringField(figure, "title"));
     return saved(panel, figure, output_dir);
 }
 

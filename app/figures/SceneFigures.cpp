@@ -44,17 +44,27 @@ std::vector<double> columnOrZero(const core::CsvTable& table, const std::string&
     return std::vector<double>(table.rows.size(), 0.0);
 }
 
-struct AttitudeHistory {
-    std::vector<double> t, phi, theta, psi;
-};
+}  // namespace
+
+AttitudeHistory attitudeHistory(const core::CsvTable& table) {
+    AttitudeHistory h{table.numbers(table.require("t")), columnOrZero(table, "phi"),
+                      columnOrZero(table, "theta"), columnOrZero(table, "psi")};
+    if (h.t.empty()) throw InputError(table.source + ": the simulation has no samples");
+    return h;
+}
+
+render::Attitude AttitudeHistory::at(double time) const {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+        if (std::abs(t[i] - time) < std::abs(t[best] - time)) best = i;
+    return {phi[best] / core::kDegPerRad, theta[best] / core::kDegPerRad, psi[best] / core::kDegPerRad};
+}
+
+namespace {
 
 AttitudeHistory readAttitudes(const core::Session& session, const core::SessionFigure& figure,
                               const fs::path& output_dir) {
-    const auto table = core::readCsv(runOutput(session, runOf(figure), "output", output_dir, where(figure)));
-    AttitudeHistory h{table.numbers(table.require("t")), columnOrZero(table, "phi"),
-                      columnOrZero(table, "theta"), columnOrZero(table, "psi")};
-    if (h.t.empty()) throw InputError(where(figure) + ": the simulation has no samples");
-    return h;
+    return attitudeHistory(core::readCsv(runOutput(session, runOf(figure), "output", output_dir, where(figure))));
 }
 
 void renderAircraft(const render::Attitude& attitude, const std::string& view_text, int w, int h,
@@ -77,11 +87,7 @@ Files drawAircraft(const core::Session& session, const core::SessionFigure& figu
                                             numberField(figure, "psi", 0));
     if (figure.spec.contains("run")) {  // the attitude of a simulation at "time"
         const auto history = readAttitudes(session, figure, output_dir);
-        const double time = numberField(figure, "time", history.t.back());
-        std::size_t best = 0;
-        for (std::size_t i = 0; i < history.t.size(); ++i)
-            if (std::abs(history.t[i] - time) < std::abs(history.t[best] - time)) best = i;
-        attitude = attitudeDeg(history.phi[best], history.theta[best], history.psi[best]);
+        attitude = history.at(numberField(figure, "time", history.t.back()));
     }
     const fs::path file = figureFile(figure, output_dir);
     renderAircraft(attitude, stringField(figure, "view", "three-quarter"), w, h, file);
@@ -147,18 +153,23 @@ render::SurfaceSceneData surfaceData(const json& doc, const std::string& at) {
 
 }  // namespace
 
-Files drawSurface(const core::Session& session, const core::SessionFigure& figure,
-                  const fs::path& output_dir) {
-    const auto [w, h] = figureSize(figure);
-    const fs::path source = runOutput(session, runOf(figure), "output", output_dir, where(figure));
+render::SurfaceSceneData readSurfaceFile(const fs::path& source) {
     std::ifstream in(source);
+    if (!in) throw InputError(source.string() + ": cannot open surface file");
     json doc;
     try {
         doc = json::parse(in);
     } catch (const json::exception& e) {
         throw InputError(source.string() + ": malformed JSON (" + e.what() + ")");
     }
-    const auto scene = render::makeSurfaceScene(surfaceData(doc, source.string()));
+    return surfaceData(doc, source.string());
+}
+
+Files drawSurface(const core::Session& session, const core::SessionFigure& figure,
+                  const fs::path& output_dir) {
+    const auto [w, h] = figureSize(figure);
+    const fs::path source = runOutput(session, runOf(figure), "output", output_dir, where(figure));
+    const auto scene = render::makeSurfaceScene(readSurfaceFile(source));
     const auto camera = render::cameraForSurface(numberField(figure, "azimuth", 45.0),
                                                  numberField(figure, "elevation", 25.0));
     const fs::path file = figureFile(figure, output_dir);

@@ -9,6 +9,8 @@
 
 #include "cli/Arguments.h"
 #include "gui/MainWindow.h"
+#include "gui/SessionController.h"
+#include "spinscape/core/session/Session.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/io/AtomicFile.h"
 #include "spinscape/render/Png.h"
@@ -23,17 +25,19 @@ struct GuiOptions {
     std::optional<std::string> screenshot;  ///< grab the main window to this PNG, then quit
     int quit_after_ms = 0;                  ///< 0: run until the user quits
     std::optional<std::pair<int, int>> window_size;
+    std::optional<std::string> session;  ///< opened at start (default: the example session)
 };
 
 GuiOptions parseGuiOptions(const std::vector<std::string>& args) {
-    const Arguments parsed(args, {{"screenshot"}, {"quit-after"}, {"window-size"}}, "gui");
+    const Arguments parsed(args, {{"screenshot"}, {"quit-after"}, {"window-size"}, {"no-session", false}}, "gui");
     GuiOptions o;
     o.screenshot = parsed.value("screenshot");
     o.quit_after_ms = parsed.integer("quit-after", 0);
     if (o.quit_after_ms < 0) throw core::InputError("--quit-after: must be >= 0 milliseconds");
     if (auto s = parsed.value("window-size")) o.window_size = parseSize(*s, "--window-size");
-    if (!parsed.positionals().empty())
-        throw core::InputError("session files are not supported yet: '" + parsed.positionals()[0] + "'");
+    if (parsed.positionals().size() > 1) throw core::InputError("give at most one session file");
+    o.session = parsed.positionals().empty() ? core::exampleSessionPath().string() : parsed.positionals()[0];
+    if (parsed.has("no-session")) o.session.reset();
     if (o.screenshot) core::checkWritable(*o.screenshot);  // fail now, not after start-up
     return o;
 }
@@ -83,9 +87,18 @@ int runGui(int argc, char** argv, const std::vector<std::string>& args) {
         MainWindow window;
         if (options.window_size) window.resize(options.window_size->first, options.window_size->second);
         window.show();
+        SessionController sessions(window);
+        if (options.session) sessions.open(*options.session);
         if (options.screenshot) {
             exit_code = 1;  // until the grab succeeds
-            scheduleScreenshot(window, *options.screenshot, exit_code);
+            if (sessions.running()) {  // show the computed session, not a half-loaded window
+                QObject::connect(&sessions, &SessionController::allRunsFinished, &window, [&](bool) {
+                    scheduleScreenshot(window, *options.screenshot, exit_code);
+                    window.renderView()->setCamera(window.renderView()->camera());  // one more frame
+                });
+            } else {
+                scheduleScreenshot(window, *options.screenshot, exit_code);
+            }
         }
         if (options.quit_after_ms > 0) {
             QTimer::singleShot(options.quit_after_ms, &app, [&] {

@@ -1,7 +1,8 @@
 // Event detection and location along a branch: LP (tangent's parameter component changes
 // sign), BP (det of the bordered Jacobian changes sign while the LP test does not), HB (a
-// complex pair crosses the imaginary axis: the count of unstable pairs changes; neutral
-// saddles leave that count unchanged). Located on the arc, then polished by Newton on the
+// complex pair crosses the imaginary axis: the count of unstable pairs changes together with
+// the total count of eigenvalues with Re > 0, so a collision UU -> L does not qualify; neutral
+// saddles leave the pair count unchanged; the located point must have a pair +-i omega). Located on the arc, then polished by Newton on the
 // minimally augmented fold system or the standard Hopf system.
 
 #include <Eigen/SVD>
@@ -13,6 +14,21 @@
 #include "spinscape/core/continuation/NormalForms.h"
 
 namespace spinscape::core::continuation {
+namespace {
+/// Located HB points whose nearest complex pair has |Re|/|lambda| above this are dropped
+/// (not on the axis); above kHopfConvergedOffset they are kept but marked unconverged.
+constexpr double kHopfRejectOffset = 1e-3;
+constexpr double kHopfConvergedOffset = 1e-6;
+
+bool hopfCandidate(const PointTests& a, const PointTests& b) {
+    Stability sa, sb;
+    sa.n_unstable_real = a.unstable_real;
+    sa.n_unstable_complex = a.unstable_complex;
+    sb.n_unstable_real = b.unstable_real;
+    sb.n_unstable_complex = b.unstable_complex;
+    return complexPairMayHaveCrossed(sa, sb);
+}
+}  // namespace
 
 SpecialPoint ContinuationIterator::Impl::describe(SpecialPointType type, const Vector& u) {
     SpecialPoint sp;
@@ -114,7 +130,7 @@ std::size_t ContinuationIterator::Impl::detectEvents(const PointTests& next, con
         if (corrector.norm(d) > 0.0) sp.branch_direction = d / corrector.norm(d);
         found.push_back(std::move(sp));
     }
-    if (options.detect_hopf && tests.unstable_complex != next.unstable_complex) {
+    if (options.detect_hopf && hopfCandidate(tests, next)) {
         const int before = tests.unstable_complex;
         auto psi = [&](const Vector&) {
             F = corrector.jacobian().leftCols(n);
@@ -126,6 +142,7 @@ std::size_t ContinuationIterator::Impl::detectEvents(const PointTests& next, con
         corrector.evaluateAt(u_next);
         F = corrector.jacobian().leftCols(n);
         const double psi_b = hopfCrossingTest(eigen, F, before);
+        bool keep_hopf = true;
         if (std::isfinite(psi_a) && std::isfinite(psi_b) && psi_a * psi_b < 0.0) {
             LocatedZero z = run(psi_a, psi_b, psi);
             Vector u = z.u;
@@ -147,6 +164,13 @@ std::size_t ContinuationIterator::Impl::detectEvents(const PointTests& next, con
                 }
             }
             SpecialPoint sp = finishPoint(SpecialPointType::HB, z, u);
+            // A Hopf point needs a pair +-i omega, omega clearly nonzero, on the axis; a
+            // discontinuity of the test (e.g. a real collision next to the crossing) is no
+            // special point at all.
+            const double offset = sp.eigenvalues.size() == n ? criticalPairOffset(sp.eigenvalues, F)
+                                                             : std::numeric_limits<double>::infinity();
+            if (!std::isfinite(offset) || (locate && offset > kHopfRejectOffset)) keep_hopf = false;
+            if (locate && offset > kHopfConvergedOffset) sp.converged = false;
             const HopfNormalForm nf = hopfNormalForm(sys, sp.state, sp.parameters);
             sp.frequency = nf.frequency;
             sp.lyapunov = nf.lyapunov;
@@ -154,7 +178,7 @@ std::size_t ContinuationIterator::Impl::detectEvents(const PointTests& next, con
                 sp.converged = false;
                 sp.note = "no complex pair at the located point";
             }
-            found.push_back(std::move(sp));
+            if (keep_hopf) found.push_back(std::move(sp));
         }
     }
     std::sort(found.begin(), found.end(),

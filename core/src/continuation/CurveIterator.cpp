@@ -24,8 +24,18 @@ struct CurveTests {
     bool valid = false;
     double cp = kNaN, bt = kNaN, gh = kNaN, zh = kNaN;
     int unstable_complex = 0;
+    int unstable_real = 0;
 };
 bool signChange(double a, double b) { return std::isfinite(a) && std::isfinite(b) && a * b < 0.0; }
+/// ZH on a fold curve: a complex pair crosses the axis; a real collision UU -> L does not count.
+bool pairMayHaveCrossed(const CurveTests& a, const CurveTests& b) {
+    Stability sa, sb;
+    sa.n_unstable_real = a.unstable_real;
+    sa.n_unstable_complex = a.unstable_complex;
+    sb.n_unstable_real = b.unstable_real;
+    sb.n_unstable_complex = b.unstable_complex;
+    return complexPairMayHaveCrossed(sa, sb);
+}
 }  // namespace
 
 struct CurveIterator::Impl {
@@ -119,6 +129,7 @@ struct CurveIterator::Impl {
         cp.stability = classifyStability(cp.eigenvalues);
         t.valid = true;
         t.unstable_complex = cp.stability.n_unstable_complex;
+        t.unstable_real = cp.stability.n_unstable_real;
         if (fold) {
             cp.fold_coefficient = fold->foldCoefficient();
             t.cp = fold->cpTest();
@@ -234,7 +245,7 @@ struct CurveIterator::Impl {
                 addEvent(SpecialPointType::BT, tests.bt, next.bt, u_next, sigma_end,
                          withTests([](const CurveTests& t) { return t.bt; }));
             }
-            if (options.detect_hopf && tests.unstable_complex != next.unstable_complex) {
+            if (options.detect_hopf && pairMayHaveCrossed(tests, next)) {
                 const int before = tests.unstable_complex;
                 auto zh = [this, before](const Vector&) {
                     F = stepper->corrector().jacobian().topLeftCorner(n, n);

@@ -61,4 +61,21 @@ double hopfCrossingTest(EigenvalueSolver& solver, const Matrix& F, int unstable_
     return count == unstable_pairs_before ? -nearest : nearest;
 }
 
+bool complexPairMayHaveCrossed(const Stability& a, const Stability& b) {
+    const int total_a = a.n_unstable_real + 2 * a.n_unstable_complex;
+    const int total_b = b.n_unstable_real + 2 * b.n_unstable_complex;
+    return a.n_unstable_complex != b.n_unstable_complex && total_a != total_b;
+}
+
+double criticalPairOffset(const Eigen::VectorXcd& eigenvalues, const Matrix& F) {
+    const double omega_min = 1e-6 * (1.0 + F.norm());
+    double best = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < eigenvalues.size(); ++i) {
+        const std::complex<double> mu = eigenvalues[i];
+        if (!(std::abs(mu.imag()) > omega_min)) continue;
+        best = std::min(best, std::abs(mu.real()) / std::abs(mu));
+    }
+    return best;
+}
+
 }  // namespace spinscape::core::continuation

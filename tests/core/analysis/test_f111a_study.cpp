@@ -123,10 +123,10 @@ TEST(F111aStudy, HopfPointsWhereStabilityIsLostHaveACriticalPair) {
     EXPECT_LT(criticalPairMeasure(*s.system, *first), 1e-6);
 }
 
-// Known defect of the continuation engine (reported): an HB is reported at delta_e = -31.6
-// deg (omega 0.10 rad/s, label UU) next to the BP, where F has no pair on the imaginary axis
-// (|Re|/|lambda| = 0.11). Enable when HB detection rejects such points.
-TEST(F111aStudy, DISABLED_EveryReportedHopfPointHasACriticalPair) {
+// Regression: an HB used to be reported at delta_e = -31.6 deg (omega 0.10 rad/s, label UU)
+// next to the BP, where F has no pair on the imaginary axis (|Re|/|lambda| = 0.11): the HB
+// test counted unstable pairs, which a real collision UU -> L changes without a crossing.
+TEST(F111aStudy, EveryReportedHopfPointHasACriticalPair) {
     const auto& s = study();
     ASSERT_TRUE(s.trim.converged());
     for (const auto& sp : s.branch.special_points) {

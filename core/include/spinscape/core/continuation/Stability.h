@@ -46,4 +46,17 @@ private:
 /// Real pairs (+k, -k) of a neutral saddle never change the count, so they never trigger it.
 double hopfCrossingTest(EigenvalueSolver& solver, const Matrix& F, int unstable_pairs_before);
 
+/// True when a complex pair may have crossed the imaginary axis between stabilities a and b:
+/// the unstable pair count changes AND the total count of eigenvalues with Re > 0
+/// (n_unstable_real + 2 n_unstable_complex) changes. Two unstable real eigenvalues colliding
+/// into an unstable pair (UU -> L) change the pair count but not the total: no eigenvalue
+/// crosses Re = 0 there, so it is not a Hopf point.
+bool complexPairMayHaveCrossed(const Stability& a, const Stability& b);
+
+/// Smallest |Re lambda| / |lambda| over the complex eigenvalues of F with |Im lambda| >
+/// 1e-6 (1 + ||F||) (a pair +-i omega with omega clearly nonzero on F's scale); +infinity
+/// when there is none (e.g. at a collision of two real eigenvalues, omega ~ 0). A true Hopf
+/// point has a value ~0.
+double criticalPairOffset(const Eigen::VectorXcd& eigenvalues, const Matrix& F);
+
 }  // namespace spinscape::core::continuation

@@ -19,14 +19,21 @@ fs::path temporaryBeside(const fs::path& path) {
     name.append(path.filename().string()).append(".tmp-").append(std::to_string(rng() % 1000000007));
     return folder / name;
 }
-}  // namespace
-
-void writeFileAtomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
+// The folder a file at path would go in; InputError if it is missing or path is a folder.
+fs::path requireFolderFor(const fs::path& path) {
     const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::is_directory(folder, ec))
         throw InputError(path.string() + ": folder '" + folder.string() + "' does not exist");
     if (fs::is_directory(path, ec)) throw InputError(path.string() + ": is a folder, not a file");
+    return folder;
+}
+
+}  // namespace
+
+void writeFileAtomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
+    const fs::path folder = requireFolderFor(path);
+    std::error_code ec;
     const fs::path tmp = temporaryBeside(path);
     try {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -50,11 +57,8 @@ void writeFileAtomically(const fs::path& path, std::string_view bytes) {
 }
 
 void checkWritable(const fs::path& path) {
-    const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
+    const fs::path folder = requireFolderFor(path);
     std::error_code ec;
-    if (!fs::is_directory(folder, ec))
-        throw InputError(path.string() + ": folder '" + folder.string() + "' does not exist");
-    if (fs::is_directory(path, ec)) throw InputError(path.string() + ": is a folder, not a file");
     const fs::path tmp = temporaryBeside(path);
     {
         std::ofstream probe(tmp);

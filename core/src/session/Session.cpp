@@ -114,24 +114,27 @@ Session loadSession(const std::filesystem::path& path) {
     return parseSession(root, path.string());
 }
 
+namespace {
+// Runs and figures are stored as their spec with id and type written back.
+template <typename Item>
+json itemsJson(const std::vector<Item>& items) {
+    json array = json::array();
+    for (const auto& item : items) {
+        json entry = item.spec;
+        entry["id"] = item.id;
+        entry["type"] = item.type;
+        array.push_back(entry);
+    }
+    return array;
+}
+}  // namespace
+
 json toJson(const Session& session) {
     json root = {{"format", "spinscape-session"}, {"version", Session::kFormatVersion}};
     if (!session.title.empty()) root["title"] = session.title;
     if (!session.description.empty()) root["description"] = session.description;
-    root["runs"] = json::array();
-    for (const auto& r : session.runs) {
-        json entry = r.spec;
-        entry["id"] = r.id;
-        entry["type"] = r.type;
-        root["runs"].push_back(entry);
-    }
-    root["figures"] = json::array();
-    for (const auto& f : session.figures) {
-        json entry = f.spec;
-        entry["id"] = f.id;
-        entry["type"] = f.type;
-        root["figures"].push_back(entry);
-    }
+    root["runs"] = itemsJson(session.runs);
+    root["figures"] = itemsJson(session.figures);
     root["view"] = session.view;
     return root;
 }

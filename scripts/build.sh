@@ -9,7 +9,10 @@ flags=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --core-only) flags+=(-DSPINSCAPE_CORE_ONLY=ON); build_dir="${build_dir}-core" ;;
-    --sanitize) flags+=(-DSPINSCAPE_SANITIZE=ON); type=RelWithDebInfo; build_dir="${build_dir}-asan" ;;
+    # -O1 -g1 keeps the sanitizer build quick to compile and its reports readable; asserts
+    # (Eigen's bounds checks among them) stay on.
+    --sanitize) flags+=(-DSPINSCAPE_SANITIZE=ON "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1")
+                type=RelWithDebInfo; build_dir="${build_dir}-asan" ;;
     --werror) flags+=(-DSPINSCAPE_WERROR=ON) ;;
     --type) type="$2"; shift ;;
     *) echo "build.sh: unknown option $1" >&2; exit 2 ;;

@@ -31,7 +31,13 @@ Stability classifyStability(const Eigen::VectorXcd& eigenvalues) {
     return s;
 }
 
-EigenvalueSolver::EigenvalueSolver(Eigen::Index n) : solver_(n), values_(n) {}
+EigenvalueSolver::EigenvalueSolver(Eigen::Index n) : solver_(n), values_(n) {
+    // Eigen 3.4 leaves RealSchur::m_info unset until the first compute(), so copying a fresh
+    // solver reads an indeterminate enum (UBSan). One compute on zeros sets every member.
+    const Eigen::Index size = std::max<Eigen::Index>(n, 1);
+    solver_.compute(Matrix::Zero(size, size), false);
+    values_.setZero();
+}
 
 bool EigenvalueSolver::compute(const Matrix& F, bool with_eigenvectors) {
     if (values_.size() != F.rows()) values_.resize(F.rows());

@@ -163,13 +163,14 @@ std::shared_ptr<AircraftData> torqueFree() {
 }
 
 TEST(Formulations, TorqueFreeMotionConservesAngularMomentumAndEnergy) {
-    auto sys = makeAircraftSystem(torqueFree(), "body12");
+    const auto aircraft = torqueFree();
+    auto sys = makeAircraftSystem(aircraft, "body12");
     Vector p = sys->defaultParameters();
     p.setZero();  // no controls, no thrust, g = 0
     Vector x = windToBodyState((Vector(8) << 1.2, -0.4, 0.7, 5 * kDeg, 2 * kDeg, 100.0, 10 * kDeg, 15 * kDeg).finished(),
                                0.2, 0, 0, 1000);
     auto invariants = [&](const Vector& s) {
-        const MassProperties& m = torqueFree()->mass;
+        const MassProperties& m = aircraft->mass;
         Eigen::Matrix3d I;
         I << m.Ix_kgm2, 0, -m.Ixz_kgm2, 0, m.Iy_kgm2, 0, -m.Ixz_kgm2, 0, m.Iz_kgm2;
         const Eigen::Vector3d w(s[3], s[4], s[5]);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "JoinDirections.h"
 #include "spinscape/core/Error.h"
 
 namespace spinscape::core::continuation {
@@ -17,15 +18,6 @@ Branch runIterator(ContinuationIterator& it, const ProgressCallback& progress) {
     }
     return it.takeBranch();
 }
-
-void remapBackward(SpecialPoint& sp, std::size_t nb) {
-    // Index i of the backward run becomes nb - 1 - i of the joined branch.
-    sp.bracket_indices = {nb - 1 - sp.bracket_indices[1], nb - 1 - sp.bracket_indices[0]};
-    std::swap(sp.bracket[0], sp.bracket[1]);
-    sp.bracket_arclength = {-sp.bracket_arclength[1], -sp.bracket_arclength[0]};
-    sp.arclength = -sp.arclength;
-    if (sp.tangent.size() > 0) sp.tangent = -sp.tangent;
-}
 }  // namespace
 
 Branch continueBranch(const ContinuationProblem& problem, const ContinuationOptions& options,
@@ -35,39 +27,7 @@ Branch continueBranch(const ContinuationProblem& problem, const ContinuationOpti
 }
 
 Branch joinBranches(const Branch& backward, const Branch& forward) {
-    Branch joined = forward;
-    joined.points.clear();
-    joined.special_points.clear();
-    const std::size_t nb = backward.points.size();
-    for (std::size_t i = nb; i-- > 0;) {
-        BranchPoint p = backward.points[i];
-        p.arclength = -p.arclength;
-        if (p.tangent.size() > 0) p.tangent = -p.tangent;
-        joined.points.push_back(std::move(p));
-    }
-    for (SpecialPoint sp : backward.special_points) {
-        remapBackward(sp, nb);
-        joined.special_points.push_back(std::move(sp));
-    }
-    // The forward run's point 0 is the same corrected start point: keep one copy.
-    const std::size_t skip = (nb > 0 && !forward.points.empty()) ? 1 : 0;
-    const std::size_t offset = nb > 0 ? nb - skip : 0;
-    for (std::size_t i = skip; i < forward.points.size(); ++i) {
-        joined.points.push_back(forward.points[i]);
-    }
-    for (SpecialPoint sp : forward.special_points) {
-        sp.bracket_indices = {sp.bracket_indices[0] + offset, sp.bracket_indices[1] + offset};
-        joined.special_points.push_back(std::move(sp));
-    }
-    std::stable_sort(joined.special_points.begin(), joined.special_points.end(),
-                     [](const SpecialPoint& a, const SpecialPoint& b) {
-                         return a.arclength < b.arclength;
-                     });
-    joined.start_index = nb > 0 ? nb - 1 : 0;
-    joined.stop_backward = backward.stop_forward;
-    joined.stop_forward = forward.stop_forward;
-    if (joined.stop_detail.empty()) joined.stop_detail = backward.stop_detail;
-    return joined;
+    return detail::joinDirections(backward, forward);
 }
 
 Branch continueBothDirections(const ContinuationProblem& problem,

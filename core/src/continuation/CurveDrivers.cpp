@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "JoinDirections.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/continuation/CurveIterator.h"
 
@@ -73,37 +74,7 @@ Curve continueCurveBothDirections(const CurveProblem& problem, const Continuatio
                                   const CurveProgressCallback& progress) {
     Curve backward = continueCurve(problem, options, Direction::Backward, progress);
     Curve forward = continueCurve(problem, options, Direction::Forward, progress);
-    Curve joined = forward;
-    joined.points.clear();
-    joined.special_points.clear();
-    const std::size_t nb = backward.points.size();
-    for (std::size_t i = nb; i-- > 0;) {
-        CurvePoint p = backward.points[i];
-        p.arclength = -p.arclength;
-        joined.points.push_back(std::move(p));
-    }
-    for (SpecialPoint sp : backward.special_points) {
-        sp.bracket_indices = {nb - 1 - sp.bracket_indices[1], nb - 1 - sp.bracket_indices[0]};
-        std::swap(sp.bracket[0], sp.bracket[1]);
-        sp.bracket_arclength = {-sp.bracket_arclength[1], -sp.bracket_arclength[0]};
-        sp.arclength = -sp.arclength;
-        joined.special_points.push_back(std::move(sp));
-    }
-    const std::size_t skip = (nb > 0 && !forward.points.empty()) ? 1 : 0;
-    const std::size_t offset = nb > 0 ? nb - skip : 0;
-    for (std::size_t i = skip; i < forward.points.size(); ++i) joined.points.push_back(forward.points[i]);
-    for (SpecialPoint sp : forward.special_points) {
-        sp.bracket_indices = {sp.bracket_indices[0] + offset, sp.bracket_indices[1] + offset};
-        joined.special_points.push_back(std::move(sp));
-    }
-    std::stable_sort(joined.special_points.begin(), joined.special_points.end(),
-                     [](const SpecialPoint& a, const SpecialPoint& b) {
-                         return a.arclength < b.arclength;
-                     });
-    joined.start_index = nb > 0 ? nb - 1 : 0;
-    joined.stop_backward = backward.stop_forward;
-    joined.stop_forward = forward.stop_forward;
-    return joined;
+    return detail::joinDirections(backward, forward);
 }
 
 }  // namespace spinscape::core::continuation

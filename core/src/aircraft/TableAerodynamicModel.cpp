@@ -14,8 +14,8 @@ constexpr int kVariableCount = 6;
 
 struct FactorGradient {
     int n = 0;
-    int index[3] = {0, 0, 0};
-    double value[3] = {0, 0, 0};
+    int index[3];  // only the first n are set (Inputs is built on every evaluation)
+    double value[3];
     void add(int i, double v) {
         index[n] = i;
         value[n] = v;
@@ -70,7 +70,7 @@ struct TableAerodynamicModel::Inputs {
     double domega[4];  ///< d omega_hat / d (alpha, p, r, V)
     double factor[kFactorCount];
     FactorGradient dfactor[kFactorCount];
-    TableCell cells[16];  ///< kMaxSharedAxes
+    TableCell cells[kMaxSharedAxes];
 };
 
 TableAerodynamicModel::TableAerodynamicModel(std::vector<Table> tables, std::vector<AeroTerm> terms,
@@ -113,6 +113,61 @@ TableAerodynamicModel::TableAerodynamicModel(std::vector<Table> tables, std::vec
     };
     check(terms_);
     if (rotary_) check(rotary_->terms);
+    buildGroups();
+}
+
+void TableAerodynamicModel::buildGroups() {
+    for (size_t k = 0; k < terms_.size(); ++k) {
+        const AeroTerm& term = terms_[k];
+        const auto t = static_cast<size_t>(term.table);
+        const int dim = tables_[t].dimension();
+        bool packable = dim <= 2 && !term.subtract_zero_rate;
+        for (int a = 0; a < dim; ++a)
+            packable = packable && table_axis_ids_[t][static_cast<size_t>(a)] >= 0 &&
+                       table_variables_[t][static_cast<size_t>(a)] != TableVariable::OmegaHat;
+        if (!packable) {
+            ungrouped_terms_.push_back(static_cast<int>(k));
+            continue;
+        }
+        const std::array<int, 2> ids{table_axis_ids_[t][0], dim > 1 ? table_axis_ids_[t][1] : -1};
+        TableTermGroup* group = nullptr;
+        for (TableTermGroup& g : groups_)
+            if (g.dimension == dim && g.axis_ids == ids && g.terms.size() < TableTermGroup::kMaxTerms)
+                group = &g;
+        if (!group) {
+            groups_.emplace_back();
+            group = &groups_.back();
+            group->dimension = dim;
+            group->axis_ids = ids;
+        }
+        group->terms.push_back(static_cast<int>(k));
+    }
+    for (TableTermGroup& g : groups_) {
+        std::vector<const Table*> members;
+        for (int k : g.terms) {
+            const AeroTerm& term = terms_[static_cast<size_t>(k)];
+            members.push_back(&tables_[static_cast<size_t>(term.table)]);
+            g.coefficient.push_back(term.coefficient);
+            g.factor.push_back(static_cast<int>(term.factor));
+            g.scale.push_back(term.scale);
+        }
+        g.pack(members);
+    }
+}
+
+void TableAerodynamicModel::addGroup(const TableTermGroup& group, const Inputs& in, double* C,
+                                     AeroCoefficientGradient* grad) const {
+    const TableCell cells[2] = {in.cells[group.axis_ids[0]],
+                                group.dimension > 1 ? in.cells[group.axis_ids[1]] : TableCell{}};
+    if (!grad) {
+        group.accumulate(cells, in.factor, C);
+        return;
+    }
+    double values[TableTermGroup::kMaxTerms], slopes[2 * TableTermGroup::kMaxTerms];
+    group.evaluate(cells, values, slopes);
+    for (size_t m = 0; m < group.terms.size(); ++m)
+        accumulate(terms_[static_cast<size_t>(group.terms[m])], in, values[m], slopes + 2 * m, C,
+                   grad, nullptr);
 }
 
 const Table* TableAerodynamicModel::findTable(const std::string& name) const {
@@ -124,18 +179,21 @@ const Table* TableAerodynamicModel::findTable(const std::string& name) const {
 TableAerodynamicModel::Inputs TableAerodynamicModel::makeInputs(const AeroState& s, const Controls& u,
                                                                 const ReferenceGeometry& g,
                                                                 bool gradient) const {
-    Inputs in{};
+    Inputs in;
     const double V = s.V_mps;
     // b/2V and cbar/2V; a non-positive speed (precondition violated) drops the rate terms.
-    const double kb = V > 0.0 ? g.b_m / (2.0 * V) : 0.0;
-    const double kc = V > 0.0 ? g.cbar_m / (2.0 * V) : 0.0;
     const double invV = V > 0.0 ? 1.0 / V : 0.0;
-    const double sa = std::sin(s.alpha_rad), ca = std::cos(s.alpha_rad);
+    const double kb = 0.5 * g.b_m * invV, kc = 0.5 * g.cbar_m * invV;
+    // sin/cos alpha serve omega_hat and the rotary-balance rate substitution only.
+    const bool sub = s.rotary_on && rotary_ && rotary_->substitute_rates;
+    double sa = 0.0, ca = 1.0;
+    if (uses_omega_ || sub) sa = std::sin(s.alpha_rad), ca = std::cos(s.alpha_rad);
     in.var[0] = s.alpha_rad;
     in.var[1] = s.beta_rad;
     in.var[2] = u.delta_e_rad;
     in.var[3] = u.delta_a_rad;
     in.var[4] = u.delta_r_rad;
+    in.var[5] = 0.0;
     if (uses_omega_) {
         // BACTM eq. B.4.1, nondimensional with b/2V.
         in.var[5] = (s.p_radps * ca + s.r_radps * sa) * kb;
@@ -149,7 +207,6 @@ TableAerodynamicModel::Inputs TableAerodynamicModel::makeInputs(const AeroState&
         in.cells[a] = tables_[static_cast<size_t>(sa_.table)].locate(sa_.axis, in.var[static_cast<int>(sa_.variable)]);
     }
     // BACTM eqs B.4.2-3: while RB data is in, p -> p sin(alpha), r -> r cos(alpha).
-    const bool sub = s.rotary_on && rotary_ && rotary_->substitute_rates;
     const double pf = sub ? sa : 1.0, rf = sub ? ca : 1.0;
     in.factor[0] = 1.0;
     in.factor[1] = u.delta_e_rad;
@@ -198,6 +255,14 @@ void TableAerodynamicModel::addTerm(const AeroTerm& term, const Inputs& in, doub
         for (int k = 0; k < dim; ++k)
             if (vars[static_cast<size_t>(k)] != TableVariable::OmegaHat) tg[k] -= tg0[k];
     }
+    accumulate(term, in, tv, tg, C, grad, contribution);
+}
+
+void TableAerodynamicModel::accumulate(const AeroTerm& term, const Inputs& in, double tv,
+                                       const double* tg, double* C, AeroCoefficientGradient* grad,
+                                       double* contribution) const {
+    const auto& vars = table_variables_[static_cast<size_t>(term.table)];
+    const int dim = tables_[static_cast<size_t>(term.table)].dimension();
     const int f = static_cast<int>(term.factor);
     const double fv = in.factor[f];
     const double value = term.scale * tv * fv;
@@ -228,7 +293,9 @@ AeroCoefficients TableAerodynamicModel::evaluate(const AeroState& s, const Contr
     const Inputs in = makeInputs(s, u, g, kGradient);
     double C[6] = {0, 0, 0, 0, 0, 0};
     if (kGradient) grad->d.setZero();
-    for (const AeroTerm& term : terms_) addTerm(term, in, C, kGradient ? grad : nullptr, nullptr);
+    for (const TableTermGroup& group : groups_) addGroup(group, in, C, kGradient ? grad : nullptr);
+    for (int k : ungrouped_terms_)
+        addTerm(terms_[static_cast<size_t>(k)], in, C, kGradient ? grad : nullptr, nullptr);
     if (s.rotary_on && rotary_) {
         for (const AeroTerm& term : rotary_->terms) addTerm(term, in, C, kGradient ? grad : nullptr, nullptr);
     }

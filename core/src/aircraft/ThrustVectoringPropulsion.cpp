@@ -41,8 +41,10 @@ BodyForcesMoments ThrustVectoringPropulsion::forcesAndMoments(const AeroState& s
     const ThrustVectorSetting v = setting(s, u);
     const double T = u.thrust_N;
     const double dT = (2.0 * config_.left_engine_fraction - 1.0) * T;  // T1 - T2
-    const double sa = std::sin(v.alpha_T_rad), ca = std::cos(v.alpha_T_rad);
-    const double sb = std::sin(v.beta_T_rad), cb = std::cos(v.beta_T_rad);
+    // Undeflected nozzles are the common case (every derivative of a simulation): no trig.
+    double sa = 0.0, ca = 1.0, sb = 0.0, cb = 1.0;
+    if (v.alpha_T_rad != 0.0) sa = std::sin(v.alpha_T_rad), ca = std::cos(v.alpha_T_rad);
+    if (v.beta_T_rad != 0.0) sb = std::sin(v.beta_T_rad), cb = std::cos(v.beta_T_rad);
     BodyForcesMoments f;
     f.X = T * ca * cb;                                                // eq. 1
     f.Y = T * sb;                                                     // eq. 2

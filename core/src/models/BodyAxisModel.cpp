@@ -31,7 +31,6 @@ public:
         using std::cos;
         using std::sin;
         using std::sqrt;
-        using std::tan;
         const T &u = x[0], &v = x[1], &w = x[2], &P = x[3], &Q = x[4], &R = x[5];
         const T &phi = x[6], &theta = x[7], &psi = x[8], &h = x[11];
         const T V = sqrt(u * u + v * v + w * w);
@@ -46,9 +45,10 @@ public:
         f[1] = F.Y / m + g * ct * sp - R * u + P * w;  // B-2a
         f[2] = F.Z / m + g * ct * cp - P * v + Q * u;  // B-3a
         angularAccelerations(data_->mass, P, Q, R, F.L, F.M, F.N, f[3], f[4], f[5]);
-        f[6] = P + (Q * sp + R * cp) * tan(theta);  // B-7
+        const T psi_dot = (Q * sp + R * cp) / ct;  // B-9
+        f[6] = P + psi_dot * st;                    // B-7: (Q sin phi + R cos phi) tan theta
         f[7] = Q * cp - R * sp;                     // B-8
-        f[8] = (Q * sp + R * cp) / ct;              // B-9
+        f[8] = psi_dot;
         const T spsi = sin(psi), cpsi = cos(psi);
         f[9] = u * ct * cpsi + v * (sp * st * cpsi - cp * spsi) + w * (cp * st * cpsi + sp * spsi);
         f[10] = u * ct * spsi + v * (sp * st * spsi + cp * cpsi) + w * (cp * st * spsi - sp * cpsi);

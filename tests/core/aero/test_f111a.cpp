@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "F111aCsv.h"
 #include "spinscape/core/aircraft/AircraftLoader.h"
@@ -24,6 +25,26 @@ AircraftData load(std::optional<Interpolation> i = std::nullopt) {
 }
 
 const Interpolation kAll[] = {Interpolation::Linear, Interpolation::Spline, Interpolation::Monotone};
+
+/// A random flight condition: alpha and beta uniform in the given ranges (deg), rates in
+/// +-0.5 rad/s, controls in -20..10 deg, V uniform in [V_lo, V_hi] m/s.
+std::pair<AeroState, Controls> randomCondition(std::mt19937& rng, double a_lo, double a_hi, double b_lo,
+                                               double b_hi, double V_lo, double V_hi) {
+    std::uniform_real_distribution<double> ua(a_lo, a_hi), ub(b_lo, b_hi), ur(-0.5, 0.5), uv(V_lo, V_hi),
+        ud(-20, 10);
+    AeroState s;
+    s.alpha_rad = ua(rng) * kDeg;
+    s.beta_rad = ub(rng) * kDeg;
+    s.p_radps = ur(rng);
+    s.q_radps = ur(rng);
+    s.r_radps = ur(rng);
+    s.V_mps = uv(rng);
+    Controls u;
+    u.delta_e_rad = ud(rng) * kDeg;
+    u.delta_a_rad = ud(rng) * kDeg;
+    u.delta_r_rad = ud(rng) * kDeg;
+    return {s, u};
+}
 
 }  // namespace
 
@@ -141,23 +162,12 @@ TEST(F111a, MirrorAsymmetryEqualsWhatTheTablesContain) {
 
 TEST(F111a, AnalyticGradientsAgreeWithFiniteDifferences) {
     std::mt19937 rng(11);
-    std::uniform_real_distribution<double> ua(-9, 89), ub(-39, 39), ur(-0.5, 0.5), uv(80, 250), ud(-20, 10);
     for (Interpolation interp : kAll) {
         const AircraftData a = load(interp);
         const auto& model = *a.aerodynamics;
         ASSERT_TRUE(model.hasExactGradient());
         for (int trial = 0; trial < 100; ++trial) {
-            AeroState s;
-            s.alpha_rad = ua(rng) * kDeg;
-            s.beta_rad = ub(rng) * kDeg;
-            s.p_radps = ur(rng);
-            s.q_radps = ur(rng);
-            s.r_radps = ur(rng);
-            s.V_mps = uv(rng);
-            Controls u;
-            u.delta_e_rad = ud(rng) * kDeg;
-            u.delta_a_rad = ud(rng) * kDeg;
-            u.delta_r_rad = ud(rng) * kDeg;
+            const auto [s, u] = randomCondition(rng, -9, 89, -39, 39, 80, 250);
             AeroCoefficientGradient exact, fd;
             model.coefficientsWithGradient(s, u, a.geometry, exact);
             model.AerodynamicModel::coefficientsWithGradient(s, u, a.geometry, fd);  // central differences
@@ -165,6 +175,26 @@ TEST(F111a, AnalyticGradientsAgreeWithFiniteDifferences) {
                 for (int k = 0; k < kAeroVariableCount; ++k)
                     EXPECT_NEAR(exact.d(r, k), fd.d(r, k), 2e-6 * (1 + std::abs(fd.d(r, k))))
                         << interpolationName(interp) << " row " << r << " column " << k;
+        }
+    }
+}
+
+TEST(F111a, PackedTermGroupsEqualTheTermByTermSum) {
+    // coefficients() runs the tables that share axes together from packed cells;
+    // contributions() evaluates every term through its own Table. Off the nodes, inside and
+    // beyond the data (clamped), the two must agree to rounding.
+    std::mt19937 rng(5);
+    for (Interpolation interp : kAll) {
+        const AircraftData a = load(interp);
+        const auto& model = dynamic_cast<const TableAerodynamicModel&>(*a.aerodynamics);
+        for (int trial = 0; trial < 200; ++trial) {
+            const auto [s, u] = randomCondition(rng, -20, 100, -50, 50, 150, 150);
+            const AeroCoefficients c = model.coefficients(s, u, a.geometry);
+            double sum[6] = {0, 0, 0, 0, 0, 0};
+            for (const auto& term : model.contributions(s, u, a.geometry)) sum[term.coefficient] += term.value;
+            const double packed[6] = {c.Cx, c.Cy, c.Cz, c.Cl, c.Cm, c.Cn};
+            for (int k = 0; k < 6; ++k)
+                EXPECT_NEAR(packed[k], sum[k], 1e-13) << interpolationName(interp) << " coefficient " << k;
         }
     }
 }

@@ -58,6 +58,14 @@ public:
     /// equals evaluateWithGradient(x). Lets a model locate shared axes once per call.
     TableCell locate(int axis, double x) const;
     double evaluateAt(const TableCell* cells, double* grad) const;
+    /// The polynomial of cell (i0, i1) of the first 2-D slice: 4 coefficients for a 1-D
+    /// table (value = sum_m c[m] s^m), 16 for a 2-D one (value = sum_mn c[4m + n] s^m t^n),
+    /// s and t the offsets of TableCell. Lets a model pack the cells of tables that share
+    /// their axes (TableTermGroups). Precondition: dimension() <= 2, indices in range.
+    const double* cellCoefficients(int i0, int i1 = 0) const {
+        return cells_.data() + static_cast<size_t>(cell_stride_) *
+                                   static_cast<size_t>(axes_.size() == 1 ? i0 : i0 * n1_cells_ + i1);
+    }
     /// True if axis k of this table and axis j of other have the same nodes.
     bool sameAxis(int k, const Table& other, int j) const {
         return axes_[static_cast<size_t>(k)].nodes == other.axes_[static_cast<size_t>(j)].nodes;

@@ -15,6 +15,7 @@
 
 #include "spinscape/core/aircraft/AircraftData.h"
 #include "spinscape/core/aircraft/Table.h"
+#include "spinscape/core/aircraft/TableTermGroups.h"
 
 namespace spinscape::core {
 
@@ -99,12 +100,19 @@ private:
                       bool gradient) const;
     void addTerm(const AeroTerm& term, const Inputs& in, double* C, AeroCoefficientGradient* grad,
                  double* contribution) const;
+    /// C[term.coefficient] += scale * table value tv * factor, and the gradient from the
+    /// table's slopes tg (one per axis) and the factor's.
+    void accumulate(const AeroTerm& term, const Inputs& in, double tv, const double* tg, double* C,
+                    AeroCoefficientGradient* grad, double* contribution) const;
+    void buildGroups();
+    void addGroup(const TableTermGroup& group, const Inputs& in, double* C,
+                  AeroCoefficientGradient* grad) const;
     template <bool kGradient>
     AeroCoefficients evaluate(const AeroState& s, const Controls& u, const ReferenceGeometry& g,
                               AeroCoefficientGradient* grad) const;
 
     /// Axes shared by several tables (same variable, same nodes) are located once per call.
-    static constexpr int kMaxSharedAxes = 16;
+    static constexpr int kMaxSharedAxes = 8;
     struct SharedAxis {
         TableVariable variable;
         int table, axis;  ///< a representative table and its axis
@@ -115,6 +123,8 @@ private:
     std::vector<std::array<int, 3>> table_axis_ids_;  ///< index into shared_axes_, or -1
     std::vector<SharedAxis> shared_axes_;
     std::vector<AeroTerm> terms_;
+    std::vector<TableTermGroup> groups_;  ///< terms_ evaluated together (shared axes)
+    std::vector<int> ungrouped_terms_;    ///< the other terms_, one by one
     std::optional<RotaryBalanceTerms> rotary_;
     bool uses_omega_ = false;
     ReferenceGeometry flag_geometry_{1.0, 1.0, 1.0};

@@ -65,10 +65,12 @@ BodyLoads<T> aircraftLoads(const AircraftData& a, const FlightInputs<T>& in) {
     const T Cm = ad::chain(c.Cm, Jt.col(4).data(), aero_in);
     const T Cn = ad::chain(c.Cn, Jt.col(5).data(), aero_in);
 
-    const std::array<double, 2> rho_slope =
-        a.atmosphere ? std::array<double, 2>{a.atmosphere->density_kgpm3(s.h_m),
-                                             a.atmosphere->densityGradient_kgpm4(s.h_m)}
-                     : std::array<double, 2>{1.225, 0.0};
+    // The density gradient (another pow) is only needed for the derivatives.
+    std::array<double, 2> rho_slope{1.225, 0.0};
+    if (a.atmosphere) {
+        rho_slope[0] = a.atmosphere->density_kgpm3(s.h_m);
+        if (ad::active(in.h)) rho_slope[1] = a.atmosphere->densityGradient_kgpm4(s.h_m);
+    }
     const std::array<const T*, 1> h_in{&in.h};
     const T rho = ad::chain(rho_slope[0], &rho_slope[1], h_in);
     const T qS = 0.5 * rho * in.V * in.V * a.geometry.S_m2;

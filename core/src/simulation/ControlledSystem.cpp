@@ -52,6 +52,12 @@ ControlledSystem::ControlledSystem(const DynamicalSystem& system, Vector paramet
     }
     p_ = p0_;
     cmd_.resize(channels_.size());
+    // The flight state costs trigonometry on every evaluation; skip it when nothing reads it.
+    needs_flight_state_ = naux_ > 0;
+    for (const Channel& c : channels_)
+        for (const Term& t : c.terms)
+            needs_flight_state_ = needs_flight_state_ || t.of.source == Source::FlightQuantity ||
+                                  (t.scheduled && t.by.source == Source::FlightQuantity);
 }
 
 ControlledSystem::Ref ControlledSystem::resolve(const std::string& name,
@@ -79,7 +85,7 @@ double ControlledSystem::value(const Ref& ref, const double* x, const FlightStat
 void ControlledSystem::evaluateControls(double t, const double* z, double* cmd) const {
     if (t == left_limit_at_) t -= 1e-9 * std::max(1.0, std::abs(t));
     p_ = p0_;
-    kinematics_.state(z, p0_, z + n_ + nact_, s_);
+    if (needs_flight_state_) kinematics_.state(z, p0_, z + n_ + nact_, s_);
     for (size_t k = 0; k < channels_.size(); ++k) {
         const Channel& c = channels_[k];
         const ControlChannel& spec = schedule_.channels[k];

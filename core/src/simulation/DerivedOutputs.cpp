@@ -70,7 +70,7 @@ DerivedOutputs::DerivedOutputs(const ControlledSystem& rhs,
         add(make("ay", "g", "g", 1.0, "specific force along body y / g"), Kind::Flight, kAy);
         add(make("az", "g", "g", 1.0, "specific force along body z / g (-1 level)"),
             Kind::Flight, kAz);
-        add(make("nz", "g", "g", 1.0, "normal load factor -az (+1 level)"), Kind::Flight, kNz);
+        add(make("n_z", "g", "g", 1.0, "normal load factor -az (+1 level)"), Kind::Flight, kNz);
         add(make("gamma", "rad", "deg", kDegPerRad, "flight-path angle"), Kind::Flight, kGamma);
         add(make("turns", "1", "1", 1.0, "spin turns (psi - psi0)/360 deg"), Kind::Flight,
             kTurns);
@@ -178,6 +178,17 @@ void DerivedOutputs::evaluate(double t, ConstVectorRef z, ConstVectorRef dz, dou
             }
         }
     }
+}
+
+bool DerivedOutputs::isStateColumn(int c) const {
+    const Kind k = kinds_[static_cast<size_t>(c)].kind;
+    return k == Kind::State || k == Kind::Aux;
+}
+
+double DerivedOutputs::valueFromState(int c, ConstVectorRef z) const {
+    const Column& k = kinds_[static_cast<size_t>(c)];
+    if (k.kind == Kind::State) return z[k.index];
+    return z[rhs_.system().stateCount() + rhs_.actuatorCount() + k.index];
 }
 
 }  // namespace spinscape::core

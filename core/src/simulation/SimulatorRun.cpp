@@ -200,6 +200,11 @@ SimulationResult Simulator::run(const Vector& x0) {
     }
     record(t0, row.data());
     long k_sample = 1;
+    // A whole row costs an evaluation of every derived column; at a step end it is built
+    // only when a sample falls there or a threshold reads a derived (not a state) column.
+    bool row_each_step = false;
+    for (const auto& th : mon.thresholds)
+        row_each_step = row_each_step || !outputs_.isStateColumn(th.column);
     std::vector<double> breaks = rhs_.schedule().breakpoints();
     auto next_break = std::upper_bound(breaks.begin(), breaks.end(), t0 + 1e-12);
     std::vector<SimulationEvent> found;
@@ -229,7 +234,13 @@ SimulationResult Simulator::run(const Vector& x0) {
         }
         const double t = integ->t();
         if (at_break && t == target) integ->refreshDerivative();  // F after the jump
-        outputs_.evaluate(t, integ->state(), integ->derivative(), row.data());
+        bool row_ready = row_each_step;
+        if (row_each_step) {
+            outputs_.evaluate(t, integ->state(), integ->derivative(), row.data());
+        } else {
+            for (const auto& th : mon.thresholds)
+                row[static_cast<size_t>(th.column)] = outputs_.valueFromState(th.column, integ->state());
+        }
         found.clear();
         mon.check(row.data(), found);
         std::stable_sort(found.begin(), found.end(),
@@ -240,11 +251,16 @@ SimulationResult Simulator::run(const Vector& x0) {
             res.events.push_back(std::move(e));
         }
         const double until = std::min(t, stop_time);
-        for (;; ++k_sample) {
+        for (; options_.record_history; ++k_sample) {
             const double ts = t0 + static_cast<double>(k_sample) * interval;
             if (ts > until + 1e-9 * interval) break;
-            if (std::abs(ts - t) <= 1e-9 * interval) record(t, row.data());
-            else record(ts, mon.rowAt(ts).data());
+            if (std::abs(ts - t) > 1e-9 * interval) {
+                record(ts, mon.rowAt(ts).data());
+                continue;
+            }
+            if (!row_ready) outputs_.evaluate(t, integ->state(), integ->derivative(), row.data());
+            row_ready = true;
+            record(t, row.data());
         }
         if (stop_time < t_end) {
             res.end_reason = EndReason::Event;

@@ -53,7 +53,7 @@ TEST(AircraftRuns, TrimmedF111StaysTrimmedInWindAxes) {
     // body-axis specific force balances gravity's body-z component: nz = -az = cos(theta).
     const size_t last = r.sampleCount() - 1;
     EXPECT_NEAR(r.at(last, r.column("gamma")), 0.0, 1e-8);
-    EXPECT_NEAR(r.at(last, r.column("nz")), std::cos(r.at(last, r.column("theta"))), 1e-6);
+    EXPECT_NEAR(r.at(last, r.column("n_z")), std::cos(r.at(last, r.column("theta"))), 1e-6);
     EXPECT_NEAR(r.at(last, r.column("h")), 20000.0 * kMetresPerFoot, 1e-3);
     EXPECT_NEAR(r.at(last, r.column("x")), 10.0 * 500.0 * kMetresPerFoot, 1e-2);
 }

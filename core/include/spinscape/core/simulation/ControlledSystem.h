@@ -78,6 +78,7 @@ private:
     ControlSchedule schedule_;
     Vector p0_;
     Eigen::Index n_ = 0, nact_ = 0, naux_ = 0;
+    bool needs_flight_state_ = false;  ///< a feedback term or an auxiliary reads s_
     std::vector<Channel> channels_;
     mutable Vector p_;
     mutable double left_limit_at_ = std::numeric_limits<double>::quiet_NaN();

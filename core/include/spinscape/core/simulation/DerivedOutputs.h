@@ -6,7 +6,7 @@
 //   alphadot, betadot, Vdot   from the state derivative
 //   ax, ay, az [g]            specific force along body axes / g (Warley STORE:
 //                             ax = (udot + q w - r v)/g + sin theta, az = -1 in level flight)
-//   nz [g]                    normal load factor = -az (+1 in level flight)
+//   n_z [g]                   normal load factor = -az (+1 in level flight)
 //   gamma                     flight-path angle asin(hdot / V)
 //   phi, theta, psi, x, y, h  attitude, down-range, cross-range, altitude (auxiliary when
 //                             the formulation lacks them, see FlightKinematics)
@@ -58,6 +58,10 @@ public:
     void setInitialHeading(double psi0) { psi0_ = psi0; }
     /// One row (internal units) at (t, z) with dz = F(t, z).
     void evaluate(double t, ConstVectorRef z, ConstVectorRef dz, double* row) const;
+    /// True when column c is read straight from the integrator state (a model state or an
+    /// auxiliary): valueFromState(c, z) then costs nothing, unlike a whole row.
+    bool isStateColumn(int c) const;
+    double valueFromState(int c, ConstVectorRef z) const;
 
 private:
     enum class Kind { State, Aux, Flight, Control, Command, ModelOutput, Spin };

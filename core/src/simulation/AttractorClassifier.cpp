@@ -1,7 +1,11 @@
 #include "spinscape/core/simulation/AttractorClassifier.h"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
+#include <optional>
+
+#include "spinscape/core/analysis/EquilibriumSolver.h"
 
 namespace spinscape::core {
 
@@ -57,6 +61,52 @@ double recurrencePeriod(const SimulationResult& r, const Vector& w, const Vector
     }
     return 0.0;
 }
+
+/// Largest distance (weighted) from x to the model states of the samples with t in [t0, t1].
+double largestDistance(const SimulationResult& r, const Vector& w, const Vector& x, double t0,
+                       double t1) {
+    double extent = 0.0;
+    for (size_t i = 0; i < r.sampleCount(); ++i) {
+        if (r.times[i] < t0 || r.times[i] > t1) continue;
+        double s = 0.0;
+        for (Eigen::Index k = 0; k < x.size(); ++k) {
+            const double d = (r.at(i, static_cast<int>(k)) - x[k]) * w[k];
+            s += d * d;
+        }
+        extent = std::max(extent, std::sqrt(s));
+    }
+    return extent;
+}
+
+/// The convergence test of ClassifierOptions: a stable equilibrium near the final state that
+/// the run has been closing in on, or nothing. Only for fixed controls, where f(x, p0) is the
+/// whole system the run integrates.
+std::optional<Vector> convergingEquilibrium(const ControlledSystem& rhs, const SimulationResult& r,
+                                            const Vector& w, const ClassifierOptions& o) {
+    const DynamicalSystem& sys = rhs.system();
+    if (!o.newton_convergence_test || !rhs.schedule().channels.empty() ||
+        rhs.dimension() != sys.stateCount())
+        return std::nullopt;
+    const Vector& p = rhs.fixedParameters();
+    analysis::EquilibriumSolver solver(sys, analysis::displayScale(sys));
+    const analysis::NewtonResult nr = solver.solve(r.x_end, p);
+    if (!nr.converged) return std::nullopt;
+    const double d_end = (r.x_end - nr.state).cwiseProduct(w).norm();
+    if (d_end > o.capture_radius || r.sampleCount() < 8) return std::nullopt;
+    // The envelope of the distance must shrink from the first half of the tail to the
+    // second: on a limit cycle about x* it stays the same.
+    const double t1 = r.times.back(), t0 = t1 - o.tail_fraction * (t1 - r.times.front());
+    const double tm = 0.5 * (t0 + t1);
+    const double earlier = largestDistance(r, w, nr.state, t0, tm);
+    const double later = largestDistance(r, w, nr.state, tm, t1);
+    if (!(later < o.capture_ratio * earlier)) return std::nullopt;
+    Matrix J(sys.stateCount(), sys.stateCount());
+    sys.jacobianState(nr.state, p, J);
+    Eigen::EigenSolver<Matrix> eig(J, false);
+    if (eig.info() != Eigen::Success || !(eig.eigenvalues().real().maxCoeff() < 0.0))
+        return std::nullopt;
+    return nr.state;
+}
 }  // namespace
 
 Classification classifyRun(const ControlledSystem& rhs, const SimulationResult& result,
@@ -91,6 +141,7 @@ Classification classifyRun(const ControlledSystem& rhs, const SimulationResult& 
     if (c.equilibrium >= 0 && c.distance < o.distance_tol) {
         c.kind = AttractorKind::KnownEquilibrium;
         c.label = o.equilibria[c.equilibrium].label;
+        c.attractor = o.equilibria[c.equilibrium].x;
         return c;
     }
     Vector dz(rhs.dimension());
@@ -99,6 +150,25 @@ Classification classifyRun(const ControlledSystem& rhs, const SimulationResult& 
     if (rate < o.rate_tol) {
         c.kind = AttractorKind::OtherEquilibrium;
         c.label = toString(c.kind);
+        c.attractor = x;
+        return c;
+    }
+    if (auto xs = convergingEquilibrium(rhs, result, w, o)) {
+        c.converging = true;
+        c.attractor = *xs;
+        c.kind = AttractorKind::OtherEquilibrium;
+        c.label = toString(c.kind);
+        double nearest = std::numeric_limits<double>::infinity();
+        for (size_t k = 0; k < o.equilibria.size(); ++k) {
+            const double d = (*xs - o.equilibria[k].x).cwiseProduct(w).norm();
+            if (d < nearest) nearest = d, c.equilibrium = static_cast<int>(k);
+        }
+        if (c.equilibrium >= 0 && nearest < o.distance_tol) {
+            c.kind = AttractorKind::KnownEquilibrium;
+            c.label = o.equilibria[c.equilibrium].label;
+        } else {
+            c.equilibrium = -1;
+        }
         return c;
     }
     double extent = 0.0;

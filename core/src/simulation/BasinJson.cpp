@@ -65,7 +65,10 @@ nlohmann::json toJson(const BasinJob& job, const DynamicalSystem& system) {
               {"rate_tol", c.rate_tol},
               {"divergence_norm", c.divergence_norm},
               {"recurrence_tol", c.recurrence_tol},
-              {"tail_fraction", c.tail_fraction}}},
+              {"tail_fraction", c.tail_fraction},
+              {"newton_convergence_test", c.newton_convergence_test},
+              {"capture_radius", c.capture_radius},
+              {"capture_ratio", c.capture_ratio}}},
             {"chunk", {{"i_begin", job.i_begin}, {"i_end", job.iEnd()},
                        {"j_begin", job.j_begin}, {"j_end", job.jEnd()}}}};
 }
@@ -102,7 +105,8 @@ BasinJob basinJobFromJson(const nlohmann::json& j, const std::string& file,
     if (root.has("classifier")) {
         JsonCursor c = root.child("classifier");
         c.allowOnly({"equilibria", "distance_tol", "rate_tol", "divergence_norm",
-                     "recurrence_tol", "tail_fraction"});
+                     "recurrence_tol", "tail_fraction", "newton_convergence_test",
+                     "capture_radius", "capture_ratio"});
         auto& o = job.classifier;
         if (c.has("equilibria"))
             for (size_t k = 0; k < c.child("equilibria").size(); ++k) {
@@ -117,6 +121,9 @@ BasinJob basinJobFromJson(const nlohmann::json& j, const std::string& file,
         o.divergence_norm = c.number("divergence_norm", o.divergence_norm);
         o.recurrence_tol = c.number("recurrence_tol", o.recurrence_tol);
         o.tail_fraction = c.number("tail_fraction", o.tail_fraction);
+        o.newton_convergence_test = c.boolean("newton_convergence_test", o.newton_convergence_test);
+        o.capture_radius = c.number("capture_radius", o.capture_radius);
+        o.capture_ratio = c.number("capture_ratio", o.capture_ratio);
     }
     if (root.has("chunk")) {
         JsonCursor c = root.child("chunk");

@@ -54,6 +54,37 @@ TEST(Classifier, RecognisesALimitCycleAndItsPeriod) {
     EXPECT_NEAR(k.period, 2.0 * 3.14159265358979, 0.05);
 }
 
+TEST(Classifier, ALightlyDampedApproachIsCaughtByTheConvergenceTest) {
+    // Hopf normal form below onset (mu = -0.02): a stable focus decaying as exp(-0.02 t), so
+    // after 30 s from r = 1 the run is still ~0.5 away and circling (no recurrence either).
+    HopfCycle sys;
+    Vector p(1);
+    p << -0.02;
+    ControlledSystem rhs(sys, p, {});
+    SimulationOptions o;
+    o.duration = 30.0;
+    o.output_interval = 0.05;
+    const auto run = Simulator(rhs, o).run(point(1.0, 0.0));
+    ClassifierOptions c;
+    c.equilibria = {{"origin", point(0.0, 0.0)}};
+    c.distance_tol = 0.01;
+    c.newton_convergence_test = false;
+    EXPECT_EQ(classifyRun(rhs, run, c).kind, AttractorKind::Unsettled);
+    c.newton_convergence_test = true;
+    const Classification k = classifyRun(rhs, run, c);
+    EXPECT_EQ(k.kind, AttractorKind::KnownEquilibrium);
+    EXPECT_EQ(k.label, "origin");
+    EXPECT_TRUE(k.converging);
+    EXPECT_LT(k.attractor.norm(), 1e-8);
+    // Above onset the focus repels: a run leaving it is never "converging" to it.
+    p << 0.05;
+    ControlledSystem away(sys, p, {});
+    const auto leaving = Simulator(away, o).run(point(0.01, 0.0));
+    const Classification l = classifyRun(away, leaving, c);
+    EXPECT_FALSE(l.converging);
+    EXPECT_NE(l.kind, AttractorKind::KnownEquilibrium);
+}
+
 TEST(Classifier, KnownOtherAndNonFinite) {
     Bistable sys;
     ControlledSystem rhs(sys, sys.defaultParameters(), {});

@@ -1,6 +1,7 @@
 #pragma once
-// Where a run settles: one of a given set of equilibria (state distance and a convergence
-// test ||f|| small), another equilibrium, a limit cycle (recurrence of the final state in
+// Where a run settles: one of a given set of equilibria (state distance, or a convergence
+// test: ||f|| small, or Newton from the final state finds a stable equilibrium the run is
+// closing in on), another equilibrium, a limit cycle (recurrence of the final state in
 // the trajectory's tail), divergence, departure (a stopping departure event), or unsettled.
 
 #include <string>
@@ -23,6 +24,14 @@ struct ClassifierOptions {
     double divergence_norm = 1e6;   ///< ||x|| beyond this = divergent
     double recurrence_tol = 0.02;   ///< return within this fraction of the tail's extent
     double tail_fraction = 0.5;     ///< the part of the run searched for a recurrence
+    /// Convergence test for runs that are still on their way in at the end (a lightly
+    /// damped approach): Newton from the final state (fixed controls only) must find an
+    /// asymptotically stable equilibrium within capture_radius of it, and the largest
+    /// distance to it over the second half of the tail must be below capture_ratio times
+    /// that over the first half (on a limit cycle the two are equal).
+    bool newton_convergence_test = true;
+    double capture_radius = 20.0;
+    double capture_ratio = 0.95;
 };
 
 enum class AttractorKind {
@@ -37,6 +46,10 @@ struct Classification {
     std::string label;       ///< equilibrium label or the kind's name
     double distance = 0.0;   ///< to the nearest known equilibrium (display units)
     double period = 0.0;     ///< limit cycle period estimate [s]
+    /// True when the equilibrium was found by the convergence test (Newton from the final
+    /// state) rather than reached within distance_tol; attractor is that equilibrium.
+    bool converging = false;
+    Vector attractor;        ///< the equilibrium reached or approached (internal units)
 };
 
 /// Classifies a finished run (its history must be recorded with model-state columns).

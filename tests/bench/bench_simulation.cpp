@@ -1,6 +1,7 @@
 // Simulation throughput: the F-111A 12-state (body12) 60 s run at RK4 dt = 0.01 (target
-// < 5 ms, i.e. > 10,000 x real time), the adaptive DP54 on the same run, and a 200 x 200
-// basin grid of 30 s ALFLEX runs on 2 threads (one iteration: it is long).
+// < 5 ms, i.e. > 10,000 x real time) with events and history every step, every 0.1 s or
+// none, the integrator alone, the adaptive DP54 on the same run, and a 200 x 200 basin grid
+// of 30 s ALFLEX runs on 2 threads (one iteration: it is long).
 #include <benchmark/benchmark.h>
 
 #include "spinscape/core/models/ModelRegistry.h"
@@ -40,7 +41,7 @@ const F111Start& f111Start() {
     return s;
 }
 
-void runF111(benchmark::State& state, IntegratorKind kind, bool history) {
+void runF111(benchmark::State& state, IntegratorKind kind, bool history, double output_interval = 0.01) {
     const F111Start& s = f111Start();
     ControlledSystem rhs(*s.body, s.p, {});
     SimulationOptions o;
@@ -49,7 +50,7 @@ void runF111(benchmark::State& state, IntegratorKind kind, bool history) {
     o.integrator.dt = 0.01;
     o.integrator.rtol = 1e-6;
     o.integrator.atol = 1e-8;
-    o.output_interval = 0.01;
+    o.output_interval = output_interval;
     o.record_history = history;
     o.events.heading_change = 0.0;
     o.events.outside_table = false;
@@ -77,6 +78,10 @@ void BM_F111Body12_RK4_IntegratorOnly(benchmark::State& state) {
 }
 
 void BM_F111Body12_60s_RK4(benchmark::State& state) { runF111(state, IntegratorKind::RungeKutta4, true); }
+/// History every 0.1 s (the scenarios' and Warley's print interval).
+void BM_F111Body12_60s_RK4_Output0p1(benchmark::State& state) {
+    runF111(state, IntegratorKind::RungeKutta4, true, 0.1);
+}
 void BM_F111Body12_60s_RK4_NoHistory(benchmark::State& state) {
     runF111(state, IntegratorKind::RungeKutta4, false);
 }
@@ -106,6 +111,7 @@ void BM_AlflexBasin200x200_30s_2threads(benchmark::State& state) {
 
 BENCHMARK(BM_F111Body12_RK4_IntegratorOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_F111Body12_60s_RK4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_F111Body12_60s_RK4_Output0p1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_F111Body12_60s_RK4_NoHistory)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_F111Body12_60s_DP54)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AlflexBasin200x200_30s_2threads)->Unit(benchmark::kSecond)->Iterations(1);

@@ -1,5 +1,6 @@
 #include "spinscape/core/aircraft/TableAerodynamicModel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -143,6 +144,10 @@ void TableAerodynamicModel::buildGroups() {
         group->terms.push_back(static_cast<int>(k));
     }
     for (TableTermGroup& g : groups_) {
+        // Members of one coefficient side by side: accumulate() then sums them in a register.
+        std::stable_sort(g.terms.begin(), g.terms.end(), [&](int a, int b) {
+            return terms_[static_cast<size_t>(a)].coefficient < terms_[static_cast<size_t>(b)].coefficient;
+        });
         std::vector<const Table*> members;
         for (int k : g.terms) {
             const AeroTerm& term = terms_[static_cast<size_t>(k)];

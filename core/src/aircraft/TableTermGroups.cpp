@@ -52,24 +52,33 @@ void TableTermGroup::evaluate(const TableCell* cells, double* values, double* d_
 }
 
 void TableTermGroup::accumulate(const TableCell* cells, const double* factors, double* C) const {
+    // Members are sorted by coefficient: each coefficient's run is summed in a register and
+    // stored once (a store per term would chain every add through memory).
     const size_t count = terms.size();
     const double s = cells[0].offset;
-    if (dimension == 1) {
-        const double* k = packed.data() + static_cast<size_t>(cells[0].index) * count * 4;
-        for (size_t m = 0; m < count; ++m, k += 4)
-            C[coefficient[m]] += scale[m] * factors[factor[m]] * (k[0] + s * (k[1] + s * (k[2] + s * k[3])));
-        return;
-    }
-    const double t = cells[1].offset;
-    const double* k = packed.data() +
-                      static_cast<size_t>(cells[0].index * n1_cells + cells[1].index) * count * 16;
-    for (size_t m = 0; m < count; ++m, k += 16) {
-        double p[4];
-        for (int r = 0; r < 4; ++r) {
-            const double* c = k + 4 * r;
-            p[r] = c[0] + t * (c[1] + t * (c[2] + t * c[3]));
+    const size_t cell = dimension == 1 ? static_cast<size_t>(cells[0].index)
+                                       : static_cast<size_t>(cells[0].index * n1_cells + cells[1].index);
+    const size_t stride = dimension == 1 ? 4 : 16;
+    const double* k = packed.data() + cell * count * stride;
+    const double t = dimension == 1 ? 0.0 : cells[1].offset;
+    double sum = 0.0;
+    for (size_t m = 0; m < count; ++m, k += stride) {
+        double v;
+        if (dimension == 1) {
+            v = k[0] + s * (k[1] + s * (k[2] + s * k[3]));
+        } else {
+            double p[4];
+            for (int r = 0; r < 4; ++r) {
+                const double* c = k + 4 * r;
+                p[r] = c[0] + t * (c[1] + t * (c[2] + t * c[3]));
+            }
+            v = p[0] + s * (p[1] + s * (p[2] + s * p[3]));
         }
-        C[coefficient[m]] += scale[m] * factors[factor[m]] * (p[0] + s * (p[1] + s * (p[2] + s * p[3])));
+        sum += scale[m] * factors[factor[m]] * v;
+        if (m + 1 == count || coefficient[m + 1] != coefficient[m]) {
+            C[coefficient[m]] += sum;
+            sum = 0.0;
+        }
     }
 }
 

@@ -2,17 +2,12 @@
 
 namespace spinscape::core::detail {
 
-AeroState aeroState(double alpha, double beta, double p, double q, double r, double V, double h) {
-    AeroState s;
-    s.alpha_rad = alpha;
-    s.beta_rad = beta;
-    s.p_radps = p;
-    s.q_radps = q;
-    s.r_radps = r;
-    s.V_mps = V;
-    s.alpha_dot_radps = 0.0;
-    s.h_m = h;
-    return s;
+BodyForcesMoments propulsion(const AircraftData& a, const AeroState& s, const Controls& u) {
+    if (a.propulsion) return a.propulsion->forcesAndMoments(s, u);
+    // No propulsion model: thrust along body x through the c.g. (Jahnke's X + T).
+    BodyForcesMoments f;
+    f.X = u.thrust_N;
+    return f;
 }
 
 namespace {
@@ -22,13 +17,6 @@ Eigen::Matrix<double, 6, 1> asVector(const BodyForcesMoments& f) {
     return v;
 }
 
-BodyForcesMoments evaluatePropulsion(const AircraftData& a, const AeroState& s, const Controls& u) {
-    if (a.propulsion) return a.propulsion->forcesAndMoments(s, u);
-    // No propulsion model: thrust along body x through the c.g. (Jahnke's X + T).
-    BodyForcesMoments f;
-    f.X = u.thrust_N;
-    return f;
-}
 
 // Perturbs input k of (V, h, thrust, tv_pitch, tv_yaw, tip_thrust).
 void perturb(AeroState& s, Controls& u, size_t k, double delta) {
@@ -47,7 +35,7 @@ BodyForcesMoments propulsionAndJacobian(const AircraftData& a, const AeroState& 
                                         const Controls& u, const std::array<bool, 6>& needed,
                                         Eigen::Matrix<double, 6, 6>& J) {
     J.setZero();
-    const BodyForcesMoments f = evaluatePropulsion(a, s, u);
+    const BodyForcesMoments f = propulsion(a, s, u);
     const std::array<double, 6> values{s.V_mps, s.h_m, u.thrust_N,
                                        u.tv_pitch_rad, u.tv_yaw_rad, u.tip_thrust_N};
     for (size_t k = 0; k < 6; ++k) {
@@ -58,7 +46,7 @@ BodyForcesMoments propulsionAndJacobian(const AircraftData& a, const AeroState& 
         perturb(sp, up, k, h);
         perturb(sm, um, k, -h);
         J.col(static_cast<Eigen::Index>(k)) =
-            (asVector(evaluatePropulsion(a, sp, up)) - asVector(evaluatePropulsion(a, sm, um))) /
+            (asVector(propulsion(a, sp, up)) - asVector(propulsion(a, sm, um))) /
             (2 * h);
     }
     return f;

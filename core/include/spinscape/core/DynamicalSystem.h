@@ -47,7 +47,7 @@ public:
     /// Short name, e.g. "alflex-5", "f111a-wind8".
     virtual std::string name() const = 0;
 
-    /// f(x, p) into f (pre-sized to stateCount()).
+    /// f(x, p) into f (pre-sized to stateCount(); f must not share storage with x or p).
     virtual void evaluate(ConstVectorRef x, ConstVectorRef p, VectorRef f) const = 0;
 
     /// df/dx into J (stateCount() x stateCount()). Default: central differences.

@@ -31,7 +31,21 @@ namespace detail {
 BodyForcesMoments propulsionAndJacobian(const AircraftData& a, const AeroState& s,
                                         const Controls& u, const std::array<bool, 6>& needed,
                                         Eigen::Matrix<double, 6, 6>& J);
-AeroState aeroState(double alpha, double beta, double p, double q, double r, double V, double h);
+inline AeroState aeroState(double alpha, double beta, double p, double q, double r, double V,
+                           double h) {
+    AeroState s;
+    s.alpha_rad = alpha;
+    s.beta_rad = beta;
+    s.p_radps = p;
+    s.q_radps = q;
+    s.r_radps = r;
+    s.V_mps = V;
+    s.alpha_dot_radps = 0.0;
+    s.h_m = h;
+    return s;
+}
+/// Propulsion forces and moments alone (thrust along body x without a propulsion model).
+BodyForcesMoments propulsion(const AircraftData& a, const AeroState& s, const Controls& u);
 }  // namespace detail
 
 /// Aerodynamic plus propulsive loads (Warley eqs B-18..B-23 with thrust; Jahnke sec. 2).
@@ -51,8 +65,7 @@ BodyLoads<T> aircraftLoads(const AircraftData& a, const FlightInputs<T>& in) {
     AeroCoefficients c;
     Eigen::Matrix<double, kAeroVariableCount, 6> Jt;  // transposed, so each row is contiguous
     if constexpr (std::is_same_v<T, double>) {
-        c = a.aerodynamics->coefficients(s, u, a.geometry);
-        Jt.setZero();
+        c = a.aerodynamics->coefficients(s, u, a.geometry);  // Jt is not read by chain<double>
     } else {
         AeroCoefficientGradient grad;
         c = a.aerodynamics->coefficientsWithGradient(s, u, a.geometry, grad);
@@ -77,6 +90,11 @@ BodyLoads<T> aircraftLoads(const AircraftData& a, const FlightInputs<T>& in) {
     BodyLoads<T> out{qS * Cx, qS * Cy, qS * Cz, qS * a.geometry.b_m * Cl,
                      qS * a.geometry.cbar_m * Cm, qS * a.geometry.b_m * Cn};
 
+    if constexpr (std::is_same_v<T, double>) {  // no derivatives: no 6 x 6 Jacobian to build
+        const BodyForcesMoments fm = detail::propulsion(a, s, u);
+        out.X += fm.X, out.Y += fm.Y, out.Z += fm.Z, out.L += fm.L, out.M += fm.M, out.N += fm.N;
+        return out;
+    }
     const std::array<const T*, 6> prop_in{&in.V, &in.h, &in.thrust,
                                           &in.tv_pitch, &in.tv_yaw, &in.tip_thrust};
     std::array<bool, 6> needed{};

@@ -52,13 +52,10 @@ public:
     using ADOne = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
 
     void evaluate(ConstVectorRef x, ConstVectorRef p, VectorRef f) const override {
-        assert(x.size() == N && p.size() <= kMaxAutoDiffParameters);
-        std::array<double, N> xs{}, fs{};
-        std::array<double, kMaxAutoDiffParameters> ps{};
-        for (int i = 0; i < N; ++i) xs[i] = x[i];
-        for (Eigen::Index k = 0; k < p.size(); ++k) ps[static_cast<size_t>(k)] = p[k];
-        derived().template rhs<double>(xs.data(), ps.data(), fs.data());
-        for (int i = 0; i < N; ++i) f[i] = fs[i];
+        assert(x.size() == N && p.size() == parameterCount() && f.size() == N);
+        // Ref<Vector> has unit inner stride: the template runs on the caller's storage (this
+        // is the hot path of a time simulation, so no copies).
+        derived().template rhs<double>(x.data(), p.data(), f.data());
     }
 
     void jacobianState(ConstVectorRef x, ConstVectorRef p, MatrixRef J) const override {

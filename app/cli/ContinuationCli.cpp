@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/ModelOptions.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/analysis/Discovery.h"
 #include "spinscape/core/continuation/ResultIO.h"
@@ -25,25 +26,9 @@ std::string shortNumber(double v) {
 }
 
 LoadedSystem loadSystem(const Arguments& args) {
-    LoadedSystem l;
-    l.model = args.required("model");
-    l.formulation = args.value("formulation").value_or("");
-    l.system = std::shared_ptr<const core::DynamicalSystem>(core::loadModel(l.model, l.formulation));
-    l.parameters = l.system->defaultParameters();
-    l.state = l.system->defaultState();
-    for (const std::string& text : args.values("set")) {
-        const auto [name, value] = parseAssignment(text, "--set");
-        if (auto k = l.system->parameterIndex(name)) {
-            l.parameters[*k] = l.system->parameters()[static_cast<std::size_t>(*k)].fromDisplay(value);
-        } else if (auto i = l.system->stateIndex(name)) {
-            l.state[*i] = l.system->states()[static_cast<std::size_t>(*i)].fromDisplay(value);
-        } else {
-            throw InputError("--set " + text + ": '" + name + "' is neither a parameter nor a state of " +
-                             l.system->name());
-        }
-        l.sets.push_back(text);
-    }
-    return l;
+    // The same loading and --set checks (names, units, ranges) as every other model command.
+    ModelSelection m = selectModel(args);
+    return {std::move(m.system), m.model, m.formulation, m.parameters, m.state, args.values("set")};
 }
 
 ParameterRange parseParameterRange(const core::DynamicalSystem& system, const std::string& text,

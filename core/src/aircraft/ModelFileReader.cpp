@@ -108,7 +108,7 @@ json readJsonFile(const std::filesystem::path& path) {
         const size_t line = 1 + static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
         const size_t last_nl = text.rfind('\n', at == 0 ? 0 : at - 1);
         const size_t column = last_nl == std::string::npos ? at + 1 : at - last_nl;
-        throw InputError(path.filename().string() + ": line " + std::to_string(line) + ", column " +
+        throw InputError(path.string() + ": line " + std::to_string(line) + ", column " +
                          std::to_string(column) + ": JSON syntax error: " + e.what());
     }
 }

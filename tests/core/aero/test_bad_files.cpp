@@ -200,7 +200,9 @@ TEST_F(BadFiles, JsonSyntaxErrorNamesLineAndColumn) {
         loadAircraftData(dir_ / "f111a.json");
         ADD_FAILURE();
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("f111a.json: line 3, column 16"), std::string::npos) << e.what();
+        // The whole path, so that a user with several copies of a model knows which one.
+        const std::string where = (dir_ / "f111a.json").string() + ": line 3, column 16";
+        EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
     }
 }
 

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <memory>
 
+#include "spinscape/core/aircraft/AircraftLoader.h"
+#include "spinscape/core/aircraft/DirectionalStability.h"
 #include "spinscape/core/analysis/EquilibriumSolver.h"
 #include "spinscape/core/continuation/Continuation.h"
 #include "spinscape/core/models/ModelRegistry.h"
@@ -43,6 +45,49 @@ Vector equilibriumFrom(const DynamicalSystem& sys, const Vector& p,
     return r.state;
 }
 
+
+/// The F-111A body12 set-up of the scenarios' "trim level" start: trimmed on wind8 at h and
+/// V (imperial display units, as the scenario files give them) and converted.
+struct F111Start {
+    std::shared_ptr<const DynamicalSystem> wind, body;
+    Vector wind_state, wind_parameters;  ///< the trim
+    Vector x0, p;                        ///< body12 start and parameters
+    double h0 = 0.0;
+};
+
+F111Start levelTrimmedF111(double h_ft, double V_fps) {
+    F111Start f;
+    f.wind = loadModel("f111a", "wind8");
+    f.body = loadModel("f111a", "body12");
+    Vector xw = f.wind->defaultState(), pw = f.wind->defaultParameters();
+    f.h0 = h_ft * kMetresPerFoot;
+    xw[f.wind->requireStateIndex("V")] = V_fps * kMetresPerFoot;
+    pw[f.wind->requireParameterIndex("h")] = f.h0;
+    TrimSpec level;
+    level.condition = TrimCondition::Level;
+    level.V_mps = V_fps * kMetresPerFoot;
+    const TrimResult trimmed = trim(*f.wind, xw, pw, level);
+    EXPECT_TRUE(trimmed.converged());
+    f.wind_state = trimmed.x;
+    f.wind_parameters = trimmed.p;
+    f.p = f.body->defaultParameters();
+    for (Eigen::Index k = 0; k < f.p.size(); ++k)
+        if (auto i = f.wind->parameterIndex(f.body->parameters()[static_cast<size_t>(k)].name))
+            f.p[k] = trimmed.p[*i];
+    f.x0 = windToBodyState(trimmed.x, 0, 0, 0, f.h0);
+    return f;
+}
+
+/// A scenario's duration, integrator, output interval, events and spin reference.
+SimulationOptions scenarioOptions(const ScenarioFile& sc, const DynamicalSystem& system) {
+    SimulationOptions o;
+    o.duration = *sc.duration;
+    o.integrator = *sc.integrator;
+    o.output_interval = *sc.output_interval;
+    applyEvents(sc, system, o.events);
+    o.spin = buildSpinReference(sc, system);
+    return o;
+}
 }  // namespace
 
 TEST(SeedScenarios, AlflexSlowAileronRampJumpsAfterTheRollBranchLosesStability) {
@@ -75,11 +120,7 @@ TEST(SeedScenarios, AlflexSlowAileronRampJumpsAfterTheRollBranchLosesStability) 
         }
     ASSERT_TRUE(std::isfinite(loss)) << "the roll branch stays stable up to 12 deg";
 
-    SimulationOptions o;
-    o.duration = *sc.duration;
-    o.integrator = *sc.integrator;
-    o.output_interval = *sc.output_interval;
-    applyEvents(sc, *sys, o.events);
+    const SimulationOptions o = scenarioOptions(sc, *sys);
     ControlledSystem rhs(*sys, p, buildSchedule(sc, *sys));
     const SimulationResult run = Simulator(rhs, o).run(x_roll);
     const int ca = run.column("delta_a");
@@ -114,30 +155,13 @@ TEST(SeedScenarios, F111aSpinOscillatesAboutTheUnstableEquilibriumSpinUntilRecov
     // simulated oscillatory spin circles; DSPIN must fall while the pro-spin controls are
     // held and rise again after the recovery inputs.
     const ScenarioFile sc = readScenarioFile(scenarioPath("f111a_spin_recovery"));
-    auto wind = loadModel("f111a", "wind8");
-    auto body = loadModel("f111a", "body12");
-    Vector xw = wind->defaultState(), pw = wind->defaultParameters();
-    const double ft = kMetresPerFoot, h0 = 20000.0 * ft;
-    xw[wind->requireStateIndex("V")] = 500.0 * ft;
-    pw[wind->requireParameterIndex("h")] = h0;
-    TrimSpec level;
-    level.condition = TrimCondition::Level;
-    level.V_mps = 500.0 * ft;
-    const TrimResult trimmed = trim(*wind, xw, pw, level);
-    ASSERT_TRUE(trimmed.converged());
-    Vector pb = body->defaultParameters();
-    for (Eigen::Index k = 0; k < pb.size(); ++k)
-        if (auto i = wind->parameterIndex(body->parameters()[static_cast<size_t>(k)].name)) pb[k] = trimmed.p[*i];
-
-    SimulationOptions o;
-    o.duration = *sc.duration;
-    o.integrator = *sc.integrator;
-    o.output_interval = *sc.output_interval;
-    applyEvents(sc, *body, o.events);
-    o.spin = buildSpinReference(sc, *body);
+    const F111Start start = levelTrimmedF111(20000.0, 500.0);
+    const auto& wind = start.wind;
+    const auto& body = start.body;
+    SimulationOptions o = scenarioOptions(sc, *body);
     ASSERT_TRUE(o.spin.has_value());
-    ControlledSystem rhs(*body, pb, buildSchedule(sc, *body));
-    const SimulationResult run = Simulator(rhs, o).run(windToBodyState(trimmed.x, 0, 0, 0, h0));
+    ControlledSystem rhs(*body, start.p, buildSchedule(sc, *body));
+    const SimulationResult run = Simulator(rhs, o).run(start.x0);
     const int cd = run.column("dspin");
     auto meanOf = [&](int column, double t0, double t1) {
         double sum = 0.0;
@@ -151,7 +175,7 @@ TEST(SeedScenarios, F111aSpinOscillatesAboutTheUnstableEquilibriumSpinUntilRecov
     Vector guess = wind->defaultState();
     for (const char* name : {"V", "theta"}) guess[wind->requireStateIndex(name)] = meanOf(run.column(name), 15.0, 40.0);
     for (const auto& e : o.spin->entries) guess[wind->requireStateIndex(e.name)] = e.value;
-    Vector p_spin = trimmed.p;
+    Vector p_spin = start.wind_parameters;
     for (const char* name : {"delta_e", "delta_a", "delta_r", "h"})
         p_spin[wind->requireParameterIndex(name)] = meanOf(run.column(name), 15.0, 40.0);
     analysis::EquilibriumSolver solver(*wind, analysis::displayScale(*wind));
@@ -187,3 +211,35 @@ TEST(SeedScenarios, F111aSpinOscillatesAboutTheUnstableEquilibriumSpinUntilRecov
     EXPECT_LT(in_spin, 0.5 * at_start);
     EXPECT_GT(recovered, 2.0 * in_spin);
 }
+
+TEST(SeedScenarios, F111aPullUpLosesSideslipWhereDynamicDirectionalStabilityIsLost) {
+    // Warley sec. III: departure follows the sign change of C_n_beta,dyn (eq. 20). The
+    // pull-up with low feedback gains must lose sideslip control (|beta| > 15 deg) after
+    // the data's C_n_beta,dyn turns negative and before the yaw-rate departure limit.
+    const ScenarioFile sc = readScenarioFile(scenarioPath("f111a_pullup_departure"));
+    const F111Start start = levelTrimmedF111(20000.0, 500.0);
+    const SimulationOptions o = scenarioOptions(sc, *start.body);
+    ControlledSystem rhs(*start.body, start.p, buildSchedule(sc, *start.body));
+    const SimulationResult run = Simulator(rhs, o).run(start.x0);
+    const int ca = run.column("alpha");
+    double alpha_sideslip = NAN, t_sideslip = NAN, t_yaw = NAN;
+    for (const auto& e : run.events) {
+        if (e.name == "sideslip_15") alpha_sideslip = e.row[static_cast<size_t>(ca)] * kDegPerRad, t_sideslip = e.time;
+        if (e.name == "yaw_rate_departure") t_yaw = e.time;
+    }
+    ASSERT_TRUE(std::isfinite(alpha_sideslip)) << "the sideslip never exceeded 15 deg";
+    ASSERT_TRUE(std::isfinite(t_yaw)) << "no yaw-rate departure";
+    EXPECT_LT(t_sideslip, t_yaw);
+    const AircraftData data = loadAircraftData(builtinModelFile("f111a"));
+    const auto changes = findStabilitySignChanges(*data.aerodynamics, data.geometry, data.mass,
+                                                  StabilityQuantity::CnBetaDyn, 0.0, 1.5, 0.25 / kDegPerRad);
+    double alpha_dyn = NAN;
+    for (const auto& c : changes)
+        if (c.direction < 0 && !std::isfinite(alpha_dyn)) alpha_dyn = c.alpha_rad * kDegPerRad;
+    ASSERT_TRUE(std::isfinite(alpha_dyn));
+    std::printf("F-111A pull-up: C_n_beta,dyn < 0 from alpha = %.2f deg; |beta| > 15 deg at alpha = %.2f deg\n",
+                alpha_dyn, alpha_sideslip);
+    EXPECT_GT(alpha_sideslip, alpha_dyn - 2.0);
+    EXPECT_LT(alpha_sideslip, alpha_dyn + 10.0);
+}
+

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "BranchIteratorImpl.h"
+#include "IteratorSupport.h"
 #include "spinscape/core/continuation/EventLocator.h"
 #include "spinscape/core/continuation/NormalForms.h"
 
@@ -21,12 +22,8 @@ constexpr double kHopfRejectOffset = 1e-3;
 constexpr double kHopfConvergedOffset = 1e-6;
 
 bool hopfCandidate(const PointTests& a, const PointTests& b) {
-    Stability sa, sb;
-    sa.n_unstable_real = a.unstable_real;
-    sa.n_unstable_complex = a.unstable_complex;
-    sb.n_unstable_real = b.unstable_real;
-    sb.n_unstable_complex = b.unstable_complex;
-    return complexPairMayHaveCrossed(sa, sb);
+    return detail::pairMayHaveCrossed(a.unstable_real, a.unstable_complex, b.unstable_real,
+                                      b.unstable_complex);
 }
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "BranchIteratorImpl.h"
+#include "IteratorSupport.h"
 #include "spinscape/core/Error.h"
 
 namespace spinscape::core::continuation {
@@ -264,16 +265,7 @@ ContinuationIterator::~ContinuationIterator() = default;
 ContinuationIterator::ContinuationIterator(ContinuationIterator&&) noexcept = default;
 ContinuationIterator& ContinuationIterator::operator=(ContinuationIterator&&) noexcept = default;
 
-StepOutcome ContinuationIterator::step() {
-    Impl& s = *impl_;
-    if (s.finished) {
-        StepOutcome out;
-        out.stop = s.reason;
-        return out;
-    }
-    if (s.cancelled()) return s.finish(StopReason::Cancelled);
-    return s.started ? s.advance() : s.start();
-}
+StepOutcome ContinuationIterator::step() { return detail::stepIterator(*impl_); }
 
 StopReason ContinuationIterator::run() {
     while (!finished()) step();

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "IteratorSupport.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/continuation/AugmentedSystems.h"
 #include "spinscape/core/continuation/ContinuationProblem.h"
@@ -29,12 +30,8 @@ struct CurveTests {
 bool signChange(double a, double b) { return std::isfinite(a) && std::isfinite(b) && a * b < 0.0; }
 /// ZH on a fold curve: a complex pair crosses the axis; a real collision UU -> L does not count.
 bool pairMayHaveCrossed(const CurveTests& a, const CurveTests& b) {
-    Stability sa, sb;
-    sa.n_unstable_real = a.unstable_real;
-    sa.n_unstable_complex = a.unstable_complex;
-    sb.n_unstable_real = b.unstable_real;
-    sb.n_unstable_complex = b.unstable_complex;
-    return complexPairMayHaveCrossed(sa, sb);
+    return detail::pairMayHaveCrossed(a.unstable_real, a.unstable_complex, b.unstable_real,
+                                      b.unstable_complex);
 }
 }  // namespace
 
@@ -324,16 +321,7 @@ CurveIterator::~CurveIterator() = default;
 CurveIterator::CurveIterator(CurveIterator&&) noexcept = default;
 CurveIterator& CurveIterator::operator=(CurveIterator&&) noexcept = default;
 
-StepOutcome CurveIterator::step() {
-    Impl& s = *impl_;
-    if (s.finished) {
-        StepOutcome out;
-        out.stop = s.reason;
-        return out;
-    }
-    if (s.cancelled()) return s.finish(StopReason::Cancelled);
-    return s.started ? s.advance() : s.start();
-}
+StepOutcome CurveIterator::step() { return detail::stepIterator(*impl_); }
 StopReason CurveIterator::run() {
     while (!finished()) step();
     return stopReason();

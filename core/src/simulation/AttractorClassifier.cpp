@@ -79,14 +79,13 @@ double largestDistance(const SimulationResult& r, const Vector& w, const Vector&
 }
 
 /// The convergence test of ClassifierOptions: a stable equilibrium near the final state that
-/// the run has been closing in on, or nothing. Only for fixed controls, where f(x, p0) is the
-/// whole system the run integrates.
+/// the run has been closing in on, or nothing. Only for fixed controls, where the model
+/// states evolve by f(x, p0) alone (integrated auxiliaries such as heading or position
+/// do not feed back).
 std::optional<Vector> convergingEquilibrium(const ControlledSystem& rhs, const SimulationResult& r,
                                             const Vector& w, const ClassifierOptions& o) {
     const DynamicalSystem& sys = rhs.system();
-    if (!o.newton_convergence_test || !rhs.schedule().channels.empty() ||
-        rhs.dimension() != sys.stateCount())
-        return std::nullopt;
+    if (!o.newton_convergence_test || !rhs.schedule().channels.empty()) return std::nullopt;
     const Vector& p = rhs.fixedParameters();
     analysis::EquilibriumSolver solver(sys, analysis::displayScale(sys));
     const analysis::NewtonResult nr = solver.solve(r.x_end, p);

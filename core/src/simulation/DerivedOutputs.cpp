@@ -108,8 +108,10 @@ DerivedOutputs::DerivedOutputs(const ControlledSystem& rhs,
     outputs_.resize(static_cast<Eigen::Index>(sys.outputs().size()));
 }
 
-double DerivedOutputs::flightValue(int k, const FlightState& s, const FlightRates& d, double g,
-                                   const Attitude& a) const {
+double DerivedOutputs::flightValue(int k, const FlightState& s, const FlightRates& d,
+                                   double g) const {
+    // sin/cos of theta and phi come with the rates (FlightKinematics computed them).
+    const double st = d.sin_theta, ct = d.cos_theta, sp = d.sin_phi, cp = d.cos_phi;
     switch (k) {
         case kAlpha: return s.alpha;
         case kBeta: return s.beta;
@@ -117,11 +119,11 @@ double DerivedOutputs::flightValue(int k, const FlightState& s, const FlightRate
         case kAlphaDot: return d.alphadot;
         case kBetaDot: return d.betadot;
         case kVDot: return d.Vdot;
-        case kAx: return (d.udot + s.q * s.w - s.r * s.v) / g + a.st;
-        case kAy: return (d.vdot + s.r * s.u - s.p * s.w) / g - a.ct * a.sp;
+        case kAx: return (d.udot + s.q * s.w - s.r * s.v) / g + st;
+        case kAy: return (d.vdot + s.r * s.u - s.p * s.w) / g - ct * sp;
         case kAz:
         case kNz: {
-            const double az = (d.wdot + s.p * s.v - s.q * s.u) / g - a.ct * a.cp;
+            const double az = (d.wdot + s.p * s.v - s.q * s.u) / g - ct * cp;
             return k == kAz ? az : -az;
         }
         case kGamma: return s.V > 0 ? std::asin(std::clamp(d.hdot / s.V, -1.0, 1.0)) : 0.0;
@@ -137,8 +139,8 @@ double DerivedOutputs::flightValue(int k, const FlightState& s, const FlightRate
         return m.mass_kg * s.V * d.Vdot + m.Ix * s.p * d.pdot + m.Iy * s.q * d.qdot +
                m.Iz * s.r * d.rdot - m.Ixz * (d.pdot * s.r + s.p * d.rdot);
     // I_v = k^T I k with k the earth vertical in body axes (-sin th, sin ph cos th, cos ph cos th).
-    const double Iv = m.Ix * a.st * a.st + (m.Iy * a.sp * a.sp + m.Iz * a.cp * a.cp) * a.ct * a.ct +
-                      2.0 * m.Ixz * a.st * a.ct * a.cp;
+    const double Iv = m.Ix * st * st + (m.Iy * sp * sp + m.Iz * cp * cp) * ct * ct +
+                      2.0 * m.Ixz * st * ct * cp;
     return 0.5 * Iv * (s.p * s.p + s.q * s.q + s.r * s.r);
 }
 
@@ -148,11 +150,7 @@ void DerivedOutputs::evaluate(double t, ConstVectorRef z, ConstVectorRef dz, dou
     FlightState s;
     FlightRates d;
     const bool flight = rhs_.kinematics().isFlight();
-    Attitude att;
-    if (flight) {
-        rhs_.flightAt(z, dz.head(n), s, d);
-        att = {std::sin(s.theta), std::cos(s.theta), std::sin(s.phi), std::cos(s.phi)};
-    }
+    if (flight) rhs_.flightAt(z, dz.head(n), s, d);
     const double g = rhs_.kinematics().gravity(rhs_.fixedParameters());
     rhs_.parametersAt(t, z, p_);
     if (commands_.size() > 0) rhs_.commandsAt(t, z, commands_);
@@ -164,7 +162,7 @@ void DerivedOutputs::evaluate(double t, ConstVectorRef z, ConstVectorRef dz, dou
         switch (k.kind) {
             case Kind::State: row[c] = z[k.index]; break;
             case Kind::Aux: row[c] = z[aux0 + k.index]; break;
-            case Kind::Flight: row[c] = flightValue(k.index, s, d, g, att); break;
+            case Kind::Flight: row[c] = flightValue(k.index, s, d, g); break;
             case Kind::Control: row[c] = p_[rhs_.channelParameter(k.index)]; break;
             case Kind::Command: row[c] = commands_[k.index]; break;
             case Kind::ModelOutput: row[c] = outputs_[k.index]; break;

@@ -37,10 +37,10 @@ FlightKinematics::FlightKinematics(const DynamicalSystem& system, double referen
     ptheta0_ = indexOf(p, {"theta0"});
     palpha0_ = indexOf(p, {"alpha0"});
     const bool rates = ip_ >= 0 && iq_ >= 0 && ir_ >= 0;
-    if (rates && iu_ >= 0 && iv_ >= 0 && iw_ >= 0) formulation_ = "body";
-    else if (rates && ialpha_ >= 0 && ibeta_ >= 0 && iV_ >= 0) formulation_ = "wind";
+    if (rates && iu_ >= 0 && iv_ >= 0 && iw_ >= 0) formulation_ = "body", kind_ = Kind::Body;
+    else if (rates && ialpha_ >= 0 && ibeta_ >= 0 && iV_ >= 0) formulation_ = "wind", kind_ = Kind::Wind;
     else if (rates && ialpha_ >= 0 && ibeta_ >= 0 && (pV_ >= 0 || std::isfinite(reference_speed)))
-        formulation_ = "angles";
+        formulation_ = "angles", kind_ = Kind::Angles;
     if (!isFlight()) return;
     for (int a = 0; a < kAuxCount; ++a) {
         istate_[a] = indexOf(s, {auxName(static_cast<Aux>(a))});
@@ -68,7 +68,7 @@ void FlightKinematics::state(const double* x, ConstVectorRef p, const double* au
     s.p = x[ip_];
     s.q = x[iq_];
     s.r = x[ir_];
-    if (formulation_ == "body") {
+    if (kind_ == Kind::Body) {
         s.u = x[iu_], s.v = x[iv_], s.w = x[iw_];
         s.V = std::sqrt(s.u * s.u + s.v * s.v + s.w * s.w);
         s.alpha = std::atan2(s.w, s.u);                       // BACTM E.1
@@ -76,7 +76,7 @@ void FlightKinematics::state(const double* x, ConstVectorRef p, const double* au
     } else {
         s.alpha = x[ialpha_];
         s.beta = x[ibeta_];
-        s.V = formulation_ == "wind" ? x[iV_] : pV_ >= 0 ? p[pV_] : reference_speed_;
+        s.V = kind_ == Kind::Wind ? x[iV_] : pV_ >= 0 ? p[pV_] : reference_speed_;
         const double cb = std::cos(s.beta);
         s.u = s.V * std::cos(s.alpha) * cb;
         s.v = s.V * std::sin(s.beta);
@@ -93,7 +93,7 @@ void FlightKinematics::rates(const FlightState& s, const double* f, FlightRates&
     d.qdot = f[iq_];
     d.rdot = f[ir_];
     const double V = std::max(s.V, 1e-9);
-    if (formulation_ == "body") {
+    if (kind_ == Kind::Body) {
         d.udot = f[iu_], d.vdot = f[iv_], d.wdot = f[iw_];
         d.Vdot = (s.u * d.udot + s.v * d.vdot + s.w * d.wdot) / V;   // BACTM E.11
         const double uw2 = std::max(s.u * s.u + s.w * s.w, 1e-18);
@@ -102,7 +102,7 @@ void FlightKinematics::rates(const FlightState& s, const double* f, FlightRates&
     } else {
         d.alphadot = f[ialpha_];
         d.betadot = f[ibeta_];
-        d.Vdot = formulation_ == "wind" ? f[iV_] : 0.0;
+        d.Vdot = kind_ == Kind::Wind ? f[iV_] : 0.0;
         const double ca = std::cos(s.alpha), sa = std::sin(s.alpha);
         const double cb = std::cos(s.beta), sb = std::sin(s.beta);
         d.udot = d.Vdot * ca * cb - s.V * (sa * cb * d.alphadot + ca * sb * d.betadot);
@@ -113,6 +113,7 @@ void FlightKinematics::rates(const FlightState& s, const double* f, FlightRates&
     const double sp = std::sin(s.phi), cp = std::cos(s.phi);
     const double st = std::sin(s.theta), ct = std::cos(s.theta);
     const double ss = std::sin(s.psi), cs = std::cos(s.psi);
+    d.sin_phi = sp, d.cos_phi = cp, d.sin_theta = st, d.cos_theta = ct;
     const double ct_safe = std::abs(ct) < 1e-9 ? std::copysign(1e-9, ct) : ct;
     d.phidot = s.p + (s.q * sp + s.r * cp) * st / ct_safe;
     d.thetadot = s.q * cp - s.r * sp;

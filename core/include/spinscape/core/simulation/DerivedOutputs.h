@@ -70,11 +70,7 @@ private:
         int index;
     };
     void add(Variable v, Kind kind, int index);
-    struct Attitude {  ///< sin and cos of theta and phi, computed once per row
-        double st = 0, ct = 1, sp = 0, cp = 1;
-    };
-    double flightValue(int k, const FlightState& s, const FlightRates& d, double g,
-                       const Attitude& a) const;
+    double flightValue(int k, const FlightState& s, const FlightRates& d, double g) const;
 
     const ControlledSystem& rhs_;
     std::optional<InertiaProperties> inertia_;

@@ -32,6 +32,8 @@ struct FlightRates {
     double pdot = 0, qdot = 0, rdot = 0;
     double phidot = 0, thetadot = 0, psidot = 0;
     double xdot = 0, ydot = 0, hdot = 0;
+    /// sin and cos of phi and theta as the kinematics used them (reused by output rows).
+    double sin_phi = 0, cos_phi = 1, sin_theta = 0, cos_theta = 1;
 };
 
 class FlightKinematics {
@@ -47,7 +49,7 @@ public:
     /// "body", "wind", "angles" (alpha, beta states, V a parameter) or "generic".
     const std::string& formulation() const { return formulation_; }
     /// True when alpha, beta, V and p, q, r are all available (derived outputs are defined).
-    bool isFlight() const { return formulation_ != "generic"; }
+    bool isFlight() const { return kind_ != Kind::Generic; }
     /// Auxiliary quantities to integrate, and the internal-unit initial value of each
     /// (phi/theta from a theta0/phi0 parameter if the model has one, h from parameter h).
     const std::vector<Aux>& auxiliaries() const { return aux_; }
@@ -67,6 +69,8 @@ public:
 
 private:
     std::string formulation_ = "generic";
+    enum class Kind { Generic, Body, Wind, Angles };
+    Kind kind_ = Kind::Generic;  ///< formulation_ as an enum: state() and rates() run per f
     // state indices, -1 when absent
     int iu_ = -1, iv_ = -1, iw_ = -1, ialpha_ = -1, ibeta_ = -1, iV_ = -1;
     int ip_ = -1, iq_ = -1, ir_ = -1;

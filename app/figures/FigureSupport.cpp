@@ -1,12 +1,14 @@
 #include "figures/FigureSupport.h"
 
 #include <QApplication>
+#include <qcustomplot.h>
 #include <cstdlib>
 
 #include "cli/Arguments.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/render/Png.h"
 #include "spinscape/widgets/ImageConversion.h"
+#include "spinscape/widgets/PlotPanel.h"
 
 namespace spinscape::app::figures {
 
@@ -74,6 +76,14 @@ void ensureQtApplication() {
 
 void writeImage(const QImage& image, const fs::path& path) {
     render::writePng(widgets::fromQImage(image), path);
+}
+
+fs::path savePlot(widgets::PlotPanel& panel, const core::SessionFigure& figure, const fs::path& output_dir) {
+    const auto [w, h] = figureSize(figure);
+    const fs::path file = figureFile(figure, output_dir);
+    panel.resize(w, h);
+    writeImage(panel.plot()->toPixmap(w, h).toImage(), file);
+    return file;
 }
 
 }  // namespace spinscape::app::figures

@@ -10,6 +10,10 @@
 
 #include "spinscape/core/session/Session.h"
 
+namespace spinscape::widgets {
+class PlotPanel;
+}
+
 namespace spinscape::app::figures {
 
 /// Where errors about a figure point: "figure 'roll-p'".
@@ -35,5 +39,8 @@ std::string runOf(const core::SessionFigure& figure);
 void ensureQtApplication();
 /// Writes a Qt image as PNG atomically (through render::writePng).
 void writeImage(const QImage& image, const std::filesystem::path& path);
+/// Draws the panel's plot at the figure's size into its file; returns the file.
+std::filesystem::path savePlot(widgets::PlotPanel& panel, const core::SessionFigure& figure,
+                               const std::filesystem::path& output_dir);
 
 }  // namespace spinscape::app::figures

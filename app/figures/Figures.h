@@ -22,6 +22,7 @@ Files drawTimePlot(const core::Session&, const core::SessionFigure&, const std::
 Files drawAircraft(const core::Session&, const core::SessionFigure&, const std::filesystem::path&);
 Files drawAttitudeFrames(const core::Session&, const core::SessionFigure&, const std::filesystem::path&);
 Files drawSurface(const core::Session&, const core::SessionFigure&, const std::filesystem::path&);
+Files drawBasinMap(const core::Session&, const core::SessionFigure&, const std::filesystem::path&);
 
 // The pieces the workstation shows live (the same drawing as the PNG figures).
 
@@ -32,6 +33,9 @@ void plotBranches(widgets::PlotPanel& panel, const core::CsvTable& table, const 
 /// Time history columns of a simulation CSV against t.
 void plotTimeSeries(widgets::PlotPanel& panel, const core::CsvTable& table,
                     const std::vector<std::string>& columns, const std::string& title = "");
+/// A basin grid CSV written by `spinscape basin`: one colour per attractor label, a legend
+/// with each label's share of the cells.
+void plotBasin(widgets::PlotPanel& panel, const core::CsvTable& table, const std::string& title = "");
 /// The "y" of a time-plot figure: one column name or a list.
 std::vector<std::string> timePlotColumns(const core::SessionFigure& figure);
 

@@ -29,15 +29,6 @@ QColor colorOf(const std::string& stability) {
     return QColor(230, 130, 10);  // only oscillatory (L) instabilities
 }
 
-std::vector<fs::path> saved(widgets::PlotPanel& panel, const core::SessionFigure& figure,
-                            const fs::path& output_dir) {
-    const auto [w, h] = figureSize(figure);
-    const fs::path file = figureFile(figure, output_dir);
-    panel.resize(w, h);
-    writeImage(panel.plot()->toPixmap(w, h).toImage(), file);
-    return {file};
-}
-
 // One series per run of equal stability along each branch; the boundary point is shared so
 // the curve stays continuous where stability changes.
 void addBranchSeries(widgets::PlotPanel& panel, const core::CsvTable& table, std::size_t x_col,
@@ -166,7 +157,7 @@ std::vector<fs::path> drawBranchPlot(const core::Session& session, const core::S
     widgets::PlotPanel panel;
     plotBranches(panel, table, x_name, y_name, stringField(figure, "title"));
     if (panel.seriesCount() == 0) throw InputError(at + ": the run's branch has no points to draw");
-    return saved(panel, figure, output_dir);
+    return {savePlot(panel, figure, output_dir)};
 }
 
 std::vector<fs::path> drawTimePlot(const core::Session& session, const core::SessionFigure& figure,
@@ -175,7 +166,7 @@ std::vector<fs::path> drawTimePlot(const core::Session& session, const core::Ses
     const auto table = core::readCsv(runOutput(session, runOf(figure), "output", output_dir, where(figure)));
     widgets::PlotPanel panel;
     plotTimeSeries(panel, table, timePlotColumns(figure), stringField(figure, "title"));
-    return saved(panel, figure, output_dir);
+    return {savePlot(panel, figure, output_dir)};
 }
 
 }  // namespace spinscape::app::figures

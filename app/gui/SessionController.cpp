@@ -169,6 +169,8 @@ void SessionController::showFigure(const core::SessionFigure& figure) {
         } else if (figure.type == "time-plot") {
             figures::plotTimeSeries(*window_.plotPanel(), core::readCsv(output()), figures::timePlotColumns(figure),
                                     figures::stringField(figure, "title"));
+        } else if (figure.type == "basin-map") {
+            figures::plotBasin(*window_.plotPanel(), core::readCsv(output()), figures::stringField(figure, "title"));
         } else if (figure.type == "surface") {
             window_.renderView()->setScene(render::makeSurfaceScene(figures::readSurfaceFile(output())));
             window_.renderView()->setCamera(render::cameraForSurface());

@@ -55,7 +55,10 @@ bool PlotPanel::addSeries(const PlotSeries& series) {
 }
 
 void PlotPanel::clear() {
-    plot_->clearGraphs();
+    // Everything a figure drew: graphs, colour maps and text labels (a branch diagram's
+    // LP/HB labels would otherwise stay on the next figure shown).
+    plot_->clearPlottables();
+    plot_->clearItems();
     plot_->replot();
 }
 

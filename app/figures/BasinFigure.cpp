@@ -1,0 +1,107 @@
+// The basin-map figure: the grid a `spinscape basin` run wrote (its CSV), one colour per
+// attractor label, with a legend giving each label and its share of the cells. The cells
+// are drawn as a QCustomPlot colour map without interpolation, so every cell keeps its label.
+
+#include <QPen>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <qcustomplot.h>
+
+#include "figures/FigureSupport.h"
+#include "figures/Figures.h"
+#include "spinscape/core/Error.h"
+#include "spinscape/widgets/PlotPanel.h"
+
+namespace spinscape::app::figures {
+
+namespace fs = std::filesystem;
+using core::InputError;
+
+namespace {
+
+/// Distinct colours by label index (the basin's fixed label order: known equilibria first,
+/// then other_equilibrium, limit_cycle, divergent, departed, non_finite, unsettled).
+QColor labelColor(int index) {
+    static const QColor palette[] = {QColor(31, 119, 180),  QColor(214, 39, 40),  QColor(44, 160, 44),
+                                     QColor(148, 103, 189), QColor(255, 127, 14), QColor(140, 86, 75),
+                                     QColor(227, 119, 194), QColor(127, 127, 127), QColor(188, 189, 34),
+                                     QColor(23, 190, 207)};
+    return palette[static_cast<std::size_t>(index) % std::size(palette)];
+}
+
+/// The distinct node values of a grid axis column, in increasing order.
+std::vector<double> nodesOf(const std::vector<double>& values) {
+    std::vector<double> nodes(values);
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    return nodes;
+}
+
+}  // namespace
+
+void plotBasin(widgets::PlotPanel& panel, const core::CsvTable& table, const std::string& title) {
+    // Columns: i, j, <x axis>, <y axis>, label, label_index, ... (BasinJson's CSV).
+    if (table.header.size() < 6 || table.header[0] != "i" || table.header[1] != "j")
+        throw InputError(table.source + ": not a basin grid (expected columns i, j, x, y, label, ...)");
+    const auto ii = table.numbers(0), jj = table.numbers(1), xs = table.numbers(2), ys = table.numbers(3);
+    const auto index = table.numbers(table.require("label_index"));
+    const std::size_t label_col = table.require("label");
+    const auto x_nodes = nodesOf(xs), y_nodes = nodesOf(ys);
+    const int nx = static_cast<int>(x_nodes.size()), ny = static_cast<int>(y_nodes.size());
+    panel.clear();
+    QCustomPlot* plot = panel.plot();
+    auto* map = new QCPColorMap(plot->xAxis, plot->yAxis);
+    map->data()->setSize(nx, ny);
+    map->data()->setRange(QCPRange(x_nodes.front(), x_nodes.back()), QCPRange(y_nodes.front(), y_nodes.back()));
+    std::map<int, std::pair<std::string, int>> labels;  // index -> (name, cells)
+    int top = 0;
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+        if (!std::isfinite(index[r]) || index[r] < 0) continue;  // a cell not computed
+        const int k = static_cast<int>(index[r]);
+        map->data()->setCell(static_cast<int>(ii[r]), static_cast<int>(jj[r]), k);
+        auto& entry = labels[k];
+        entry.first = table.rows[r][label_col];
+        ++entry.second;
+        top = std::max(top, k);
+    }
+    if (labels.empty()) throw InputError(table.source + ": the basin grid has no computed cells");
+    // A stepped gradient: label index k maps to exactly its colour.
+    QCPColorGradient gradient;
+    gradient.setLevelCount(top + 1);
+    gradient.setColorInterpolation(QCPColorGradient::ciRGB);
+    for (int k = 0; k <= top; ++k) gradient.setColorStopAt(top > 0 ? double(k) / top : 0.0, labelColor(k));
+    map->setGradient(gradient);
+    map->setDataRange(QCPRange(0, std::max(top, 1)));
+    map->setInterpolate(false);
+    map->setTightBoundary(false);
+    map->removeFromLegend();
+    const std::size_t total = table.rows.size();
+    for (const auto& [k, entry] : labels) {  // legend entries: an empty graph per label
+        QCPGraph* key = plot->addGraph();
+        key->setLineStyle(QCPGraph::lsNone);
+        key->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, QPen(labelColor(k)), labelColor(k), 9));
+        key->setName(QString::fromStdString(entry.first) +
+                     QString(" (%1 %)").arg(100.0 * entry.second / double(total), 0, 'f', 1));
+    }
+    plot->rescaleAxes();
+    panel.setTitle(QString::fromStdString(title.empty() ? "basins of attraction" : title));
+    auto label = [&](std::size_t c) {
+        const std::string unit = table.unitOf(c), name = table.header[c].substr(0, table.header[c].find('['));
+        return QString::fromStdString(unit.empty() ? name : name + " [" + unit + "]");
+    };
+    panel.setAxisLabels(label(2), label(3));
+    plot->legend->setVisible(true);
+    plot->replot();
+}
+
+std::vector<fs::path> drawBasinMap(const core::Session& session, const core::SessionFigure& figure,
+                                   const fs::path& output_dir) {
+    ensureQtApplication();
+    const auto table = core::readCsv(runOutput(session, runOf(figure), "output", output_dir, where(figure)));
+    widgets::PlotPanel panel;
+    plotBasin(panel, table, stringField(figure, "title"));
+    return {savePlot(panel, figure, output_dir)};
+}
+
+}  // namespace spinscape::app::figures

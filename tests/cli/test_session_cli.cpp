@@ -1,0 +1,88 @@
+// `spinscape run --example` through the real binary with no display (README command (a)
+// headless): every run succeeds, every figure the session names is a real image, and the
+// basin grid respects the model's lateral mirror symmetry.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "ProcessRunner.h"
+#include "spinscape/core/io/CsvTable.h"
+#include "spinscape/render/ImageMetrics.h"
+#include "spinscape/render/Png.h"
+
+namespace fs = std::filesystem;
+using spinscape::testing::runProcess;
+
+namespace {
+
+const fs::path& exampleOutput() {
+    static const fs::path dir = [] {
+        const fs::path d = fs::temp_directory_path() / ("spinscape_example_" + std::to_string(getpid()));
+        fs::remove_all(d);
+        spinscape::testing::ProcessOptions o;
+        o.timeout_s = 600;  // a sanitizer build is slow
+        const auto r = runProcess({SPINSCAPE_EXE, "run", "--example", "--output-dir", d.string()}, o);
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        return d;
+    }();
+    return dir;
+}
+
+nlohmann::json exampleSession() {
+    std::ifstream in(fs::path(SPINSCAPE_TEST_DIR) / ".." / "resources" / "sessions" / "example.json");
+    return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST(SessionCli, ExampleWritesEveryFigureAsARealImage) {
+    const fs::path& out = exampleOutput();
+    for (const auto& figure : exampleSession().at("figures")) {
+        const std::string file = figure.at("file").get<std::string>();
+        fs::path png = out / file;
+        if (figure.at("type") == "attitude-frames") {  // frames are numbered: name_0000.png, ...
+            const std::string stem = fs::path(file).stem().string();
+            png = out / (stem + "_0000.png");
+        }
+        ASSERT_TRUE(fs::exists(png)) << png;
+        const auto image = spinscape::render::readPng(png);
+        EXPECT_GE(spinscape::render::countDistinctColors(image, 8), 4) << png << " looks blank";
+    }
+}
+
+TEST(SessionCli, ExampleBasinIsMirrorSymmetric) {
+    // ALFLEX without a rotor is symmetric under (beta, p, r) -> -(beta, p, r), and so is
+    // the example's grid (p and r from -max to +max, the other states 0): cell (i, j) and
+    // cell (nx-1-i, ny-1-j) must settle on mirror-image attractors.
+    const auto table = spinscape::core::readCsv(exampleOutput() / "basins.csv");
+    const std::size_t label = table.require("label");
+    const auto ii = table.numbers(0), jj = table.numbers(1);
+    std::map<std::pair<int, int>, std::string> at;
+    std::set<std::string> labels;
+    int nx = 0, ny = 0;
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+        at[{static_cast<int>(ii[r]), static_cast<int>(jj[r])}] = table.rows[r][label];
+        labels.insert(table.rows[r][label]);
+        nx = std::max(nx, static_cast<int>(ii[r]) + 1);
+        ny = std::max(ny, static_cast<int>(jj[r]) + 1);
+    }
+    ASSERT_EQ(at.size(), static_cast<std::size_t>(nx * ny));
+    // eqN <-> eqN_lateral_mirror when the grid has both; a symmetric attractor is its own.
+    auto mirrorOf = [&](const std::string& l) {
+        const std::string suffix = "_lateral_mirror";
+        if (l.ends_with(suffix)) return l.substr(0, l.size() - suffix.size());
+        return labels.count(l + suffix) ? l + suffix : l;
+    };
+    int rolls = 0, mismatched = 0;
+    for (const auto& [cell, l] : at) {
+        mismatched += at.at({nx - 1 - cell.first, ny - 1 - cell.second}) != mirrorOf(l);
+        rolls += labels.count(l + "_lateral_mirror") || l.ends_with("_lateral_mirror");
+    }
+    EXPECT_EQ(mismatched, 0);
+    EXPECT_GT(rolls, nx * ny / 2);  // the two steady rolls, mirror images, take most of the grid
+}

@@ -4,11 +4,13 @@
 // however many images a process renders) that it never frees; that is not ours to fix.
 // This file is linked as an object (not from an archive), so it overrides the runtime's
 // weak default. The workstation also inherits one 1 KiB buffer that libdbus (behind Qt's
-// xcb platform) keeps until exit.
+// xcb platform) keeps until exit, and headless plots (Qt offscreen) 288 bytes of
+// fontconfig's cache.
 
 extern "C" const char* __lsan_default_suppressions() {  // NOLINT(bugprone-reserved-identifier)
     return "leak:libOSMesa.so\n"
-           "leak:libdbus-1.so\n";
+           "leak:libdbus-1.so\n"
+           "leak:libfontconfig.so\n";
 }
 
 // Quiet about the suppressions it used: the cli tests require an empty stderr on success.

@@ -42,7 +42,8 @@ nlohmann::json exampleSession() {
 
 TEST(SessionCli, ExampleWritesEveryFigureAsARealImage) {
     const fs::path& out = exampleOutput();
-    for (const auto& figure : exampleSession().at("figures")) {
+    const nlohmann::json session = exampleSession();  // kept alive through the loop
+    for (const auto& figure : session.at("figures")) {
         const std::string file = figure.at("file").get<std::string>();
         fs::path png = out / file;
         if (figure.at("type") == "attitude-frames") {  // frames are numbered: name_0000.png, ...

@@ -223,11 +223,6 @@ int runBasinCommand(const std::vector<std::string>& args) {
 
 static RegisterCommand registerBasin(
     {"basin", "basins of attraction over a 2-D slice of initial states or parameters",
-     [] {
-         std::string h = kHelp;
-         h.replace(h.find("%MODEL%\n"), 8, kModelOptionsHelp);
-         return h;
-     }(),
-     runBasinCommand});
+     withModelOptionsHelp(kHelp), runBasinCommand});
 
 }  // namespace spinscape::app

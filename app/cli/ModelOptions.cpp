@@ -104,6 +104,14 @@ void rejectPositionals(const Arguments& args) {
         throw InputError("unexpected argument '" + args.positionals().front() + "' (see --help)");
 }
 
+std::string withModelOptionsHelp(const std::string& help) {
+    const std::string marker = "%MODEL%\n";
+    std::string h = help;
+    const auto at = h.find(marker);
+    if (at != std::string::npos) h.replace(at, marker.size(), kModelOptionsHelp);
+    return h;
+}
+
 ModelSelection selectModel(const Arguments& args) {
     ModelSelection s;
     s.model = args.required("model");

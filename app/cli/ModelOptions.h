@@ -35,6 +35,8 @@ extern const char* const kModelSelectionHelp;
 extern const char* const kModelValuesHelp;
 /// Both of the above.
 extern const char* const kModelOptionsHelp;
+/// A command's help text with its "%MODEL%" line replaced by kModelOptionsHelp.
+std::string withModelOptionsHelp(const std::string& help);
 
 /// Throws InputError "unexpected argument 'X' (see --help)" for a word that is not an
 /// option, e.g. "V=500" after "--set h=20000" with the second --set forgotten.

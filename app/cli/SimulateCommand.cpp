@@ -312,11 +312,6 @@ int runSimulate(const std::vector<std::string>& raw) {
 
 static RegisterCommand registerSimulate(
     {"simulate", "time simulation with schedules, feedback, departures and events",
-     [] {
-         std::string h = kHelp;
-         h.replace(h.find("%MODEL%\n"), 8, kModelOptionsHelp);
-         return h;
-     }(),
-     runSimulate});
+     withModelOptionsHelp(kHelp), runSimulate});
 
 }  // namespace spinscape::app

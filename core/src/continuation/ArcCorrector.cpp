@@ -24,6 +24,12 @@ double ArcCorrector::dot(const Vector& a, const Vector& b) const {
 }
 double ArcCorrector::norm(const Vector& a) const { return std::sqrt(dot(a, a)); }
 
+bool ArcCorrector::converged(const Vector& u) const {
+    // The last Newton step and the residual are small relative to the iterate's size.
+    const double size = 1.0 + norm(u);
+    return norm(du_) <= tolerance_ * size && G_.lpNorm<Eigen::Infinity>() <= 1e3 * tolerance_ * size;
+}
+
 bool ArcCorrector::evaluateAt(const Vector& u) {
     if (!equations_.evaluate(u, G_, DG_)) return false;
     return G_.allFinite() && DG_.allFinite();
@@ -51,12 +57,11 @@ CorrectorResult ArcCorrector::correct(const Vector& u_ref, const Vector& row, do
         u += du_;
         result.iterations = it;
         if (!evaluateAt(u)) return result;
-        const double size = 1.0 + norm(u);
-        if (norm(du_) <= tolerance_ * size && G_.lpNorm<Eigen::Infinity>() <= 1e3 * tolerance_ * size) {
+        if (converged(u)) {
             result.converged = true;
             return result;
         }
-        if (norm(du_) > 1e6 * size) return result;  // diverging: let the step halve
+        if (norm(du_) > 1e6 * (1.0 + norm(u))) return result;  // diverging: let the step halve
     }
     return result;
 }
@@ -71,8 +76,7 @@ CorrectorResult ArcCorrector::solveSquare(Vector& u) {
         u += du_;
         result.iterations = it;
         if (!evaluateAt(u)) return result;
-        const double size = 1.0 + norm(u);
-        if (norm(du_) <= tolerance_ * size && G_.lpNorm<Eigen::Infinity>() <= 1e3 * tolerance_ * size) {
+        if (converged(u)) {
             result.converged = true;
             return result;
         }

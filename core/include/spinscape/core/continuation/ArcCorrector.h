@@ -50,6 +50,8 @@ public:
 
     double dot(const Vector& a, const Vector& b) const;
     double norm(const Vector& a) const;
+    /// Convergence after a Newton step du_ to u (tolerance relative to 1 + |u|).
+    bool converged(const Vector& u) const;
     const Vector& weights() const { return weights_; }
     const Vector& residual() const { return G_; }
     const Matrix& jacobian() const { return DG_; }

@@ -15,6 +15,8 @@ target_include_directories(spinscape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(spinscape_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE PkgConfig::MUPARSER spinscape_warnings)
-target_compile_definitions(spinscape_core PUBLIC
-  SPINSCAPE_RESOURCE_DIR="${SPINSCAPE_RESOURCE_DIR}")
+# The source tree's resources/ is compiled into one file only, so no other compile line
+# carries an absolute path and checkouts in different folders share ccache objects.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/io/ResourceDir.cpp PROPERTIES
+  COMPILE_DEFINITIONS SPINSCAPE_SOURCE_RESOURCE_DIR="${SPINSCAPE_RESOURCE_DIR}")
 set_target_properties(spinscape_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

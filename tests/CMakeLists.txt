@@ -1,14 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Paths tests need live in one generated header (SpinscapeTestPaths.h), included only by the
+# files that use them: compile lines stay free of absolute paths, so ccache objects are
+# shared between checkouts.
+set(SPINSCAPE_TEST_PATHS_DIR ${CMAKE_BINARY_DIR}/generated)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/SpinscapeTestPaths.h.in
+               ${SPINSCAPE_TEST_PATHS_DIR}/SpinscapeTestPaths.h @ONLY)
+
 # One GoogleTest program per layer; files are globbed so areas do not collide.
 function(spinscape_add_test_program name label)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/*.cpp)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main spinscape_warnings)
-  target_compile_definitions(${name} PRIVATE
-    SPINSCAPE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-    SPINSCAPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  target_include_directories(${name} PRIVATE ${SPINSCAPE_TEST_PATHS_DIR})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -23,8 +28,7 @@ foreach(area ${core_areas})
       add_executable(spinscape_core_${area}_tests ${area_sources})
       target_link_libraries(spinscape_core_${area}_tests PRIVATE spinscape::core
         GTest::gtest GTest::gtest_main spinscape_warnings)
-      target_compile_definitions(spinscape_core_${area}_tests PRIVATE
-        SPINSCAPE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}" SPINSCAPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+      target_include_directories(spinscape_core_${area}_tests PRIVATE ${SPINSCAPE_TEST_PATHS_DIR})
       gtest_discover_tests(spinscape_core_${area}_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
     endif()
   endif()

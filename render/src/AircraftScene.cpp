@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "spinscape/core/Error.h"
+#include "spinscape/core/io/ResourceDir.h"
 
 namespace spinscape::render {
 
@@ -57,10 +58,7 @@ void placeAircraft(Scene& scene, const TriangleMesh& mesh, const Pose& pose, boo
 }  // namespace
 
 std::filesystem::path AircraftSceneOptions::defaultAircraftMeshPath() {
-    // The environment overrides the build-time folder so an installed or moved tree works.
-    const char* env = std::getenv("SPINSCAPE_RESOURCE_DIR");
-    const std::filesystem::path root = (env && *env) ? env : SPINSCAPE_RESOURCE_DIR;
-    return root / "meshes" / "fighter.obj";
+    return core::resourceDir() / "meshes" / "fighter.obj";
 }
 
 Scene makeAircraftScene(const AircraftSceneOptions& options) {

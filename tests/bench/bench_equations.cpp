@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "spinscape/core/equations/EquationModel.h"
+#include "SpinscapeTestPaths.h"
 
 namespace {
 

@@ -9,6 +9,7 @@
 #include "spinscape/core/analysis/SurfaceBuilder.h"
 #include "spinscape/core/equations/EquationModel.h"
 #include "spinscape/core/models/ModelRegistry.h"
+#include "SpinscapeTestPaths.h"
 
 namespace {
 

@@ -11,10 +11,7 @@ target_link_libraries(spinscape_cli_tests PRIVATE
   spinscape::render_glx_shim spinscape::render spinscape::core
   GTest::gtest GTest::gtest_main spinscape_warnings)
 set_target_properties(spinscape_cli_tests PROPERTIES ENABLE_EXPORTS ON)
-target_compile_definitions(spinscape_cli_tests PRIVATE
-  SPINSCAPE_EXE="$<TARGET_FILE:spinscape>"
-  SPINSCAPE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/.."
-  SPINSCAPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+target_include_directories(spinscape_cli_tests PRIVATE ${SPINSCAPE_TEST_PATHS_DIR})
 add_dependencies(spinscape_cli_tests spinscape)
 gtest_discover_tests(spinscape_cli_tests
   PROPERTIES LABELS cli ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"

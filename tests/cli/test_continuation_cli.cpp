@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "ProcessRunner.h"
+#include "SpinscapeTestPaths.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::countLines;

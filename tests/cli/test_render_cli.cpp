@@ -10,6 +10,7 @@
 #include "ProcessRunner.h"
 #include "spinscape/render/ImageMetrics.h"
 #include "spinscape/render/Png.h"
+#include "SpinscapeTestPaths.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::countLines;

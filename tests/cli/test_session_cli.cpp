@@ -14,6 +14,7 @@
 #include "spinscape/core/io/CsvTable.h"
 #include "spinscape/render/ImageMetrics.h"
 #include "spinscape/render/Png.h"
+#include "SpinscapeTestPaths.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::runProcess;

@@ -12,9 +12,7 @@ target_link_libraries(spinscape_gui_tests PRIVATE
   spinscape::render_glx_shim spinscape::widgets spinscape::render Qt6::Test
   GTest::gtest spinscape_warnings)
 set_target_properties(spinscape_gui_tests PROPERTIES ENABLE_EXPORTS ON)
-target_compile_definitions(spinscape_gui_tests PRIVATE
-  SPINSCAPE_EXE="$<TARGET_FILE:spinscape>"
-  SPINSCAPE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+target_include_directories(spinscape_gui_tests PRIVATE ${SPINSCAPE_TEST_PATHS_DIR})
 add_dependencies(spinscape_gui_tests spinscape)
 gtest_discover_tests(spinscape_gui_tests
   PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 180

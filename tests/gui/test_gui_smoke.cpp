@@ -7,6 +7,7 @@
 #include "ProcessRunner.h"
 #include "spinscape/render/ImageMetrics.h"
 #include "spinscape/render/Png.h"
+#include "SpinscapeTestPaths.h"
 
 namespace fs = std::filesystem;
 

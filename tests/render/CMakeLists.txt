@@ -5,10 +5,7 @@ target_link_libraries(spinscape_render_tests PRIVATE
   spinscape::render_glx_shim spinscape::render GTest::gtest GTest::gtest_main spinscape_warnings)
 # The GLX shim's symbols must be exported from the executable (headless-rendering.md, fact 3).
 set_target_properties(spinscape_render_tests PROPERTIES ENABLE_EXPORTS ON)
-target_compile_definitions(spinscape_render_tests PRIVATE
-  SPINSCAPE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/.."
-  SPINSCAPE_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../baselines"
-  SPINSCAPE_CANDIDATE_DIR="${CMAKE_BINARY_DIR}/render-candidates")
+target_include_directories(spinscape_render_tests PRIVATE ${SPINSCAPE_TEST_PATHS_DIR})
 gtest_discover_tests(spinscape_render_tests
   PROPERTIES LABELS render ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
   DISCOVERY_TIMEOUT 60)

@@ -15,6 +15,7 @@
 
 #include "RenderTestSupport.h"
 #include "spinscape/render/Png.h"
+#include "SpinscapeTestPaths.h"
 
 using namespace spinscape::render;
 using namespace spinscape::render::testing;

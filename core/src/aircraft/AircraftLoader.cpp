@@ -8,6 +8,7 @@
 #include "spinscape/core/Error.h"
 #include "spinscape/core/aircraft/Atmospheres.h"
 #include "spinscape/core/aircraft/ThrustVectoringPropulsion.h"
+#include "spinscape/core/io/ResourceDir.h"
 
 namespace spinscape::core {
 
@@ -213,7 +214,7 @@ AircraftData loadAircraftData(const std::filesystem::path& json_file, const Airc
 }
 
 std::filesystem::path builtinModelFile(const std::string& name) {
-    return std::filesystem::path(SPINSCAPE_RESOURCE_DIR) / "models" / name / (name + ".json");
+    return resourceDir() / "models" / name / (name + ".json");
 }
 
 }  // namespace spinscape::core

@@ -12,6 +12,7 @@
 #include "spinscape/core/models/AircraftFormulations.h"
 #include "spinscape/core/models/AlflexModel.h"
 #include "spinscape/core/models/LinearDerivativeAerodynamics.h"
+#include "spinscape/core/io/ResourceDir.h"
 
 namespace spinscape::core {
 
@@ -20,7 +21,7 @@ using nlohmann::json;
 
 namespace {
 
-fs::path resourceDir() { return fs::path(SPINSCAPE_RESOURCE_DIR) / "models"; }
+fs::path modelsDir() { return resourceDir() / "models"; }
 
 const std::vector<std::string>& alflexFormulations() {
     static const std::vector<std::string> f{"alflex5", "alflex7"};
@@ -50,8 +51,8 @@ fs::path resolve(const std::string& name_or_path) {
         return name_or_path;
     }
     for (const fs::path& candidate :
-         {resourceDir() / name_or_path / (name_or_path + ".json"),
-          resourceDir() / "normal_forms" / (name_or_path + ".json")}) {
+         {modelsDir() / name_or_path / (name_or_path + ".json"),
+          modelsDir() / "normal_forms" / (name_or_path + ".json")}) {
         if (fs::exists(candidate)) return candidate;
     }
     std::string names;
@@ -164,12 +165,12 @@ std::vector<ModelInfo> listModels() {
         out.push_back(std::move(info));
     };
     for (const char* name : {"alflex", "f111a", "f16"}) {
-        const fs::path f = resourceDir() / name / (std::string(name) + ".json");
+        const fs::path f = modelsDir() / name / (std::string(name) + ".json");
         if (fs::exists(f)) describe(name, f);
     }
     std::vector<fs::path> forms;
-    if (fs::is_directory(resourceDir() / "normal_forms"))
-        for (const auto& e : fs::directory_iterator(resourceDir() / "normal_forms"))
+    if (fs::is_directory(modelsDir() / "normal_forms"))
+        for (const auto& e : fs::directory_iterator(modelsDir() / "normal_forms"))
             if (e.path().extension() == ".json") forms.push_back(e.path());
     std::sort(forms.begin(), forms.end());
     for (const auto& f : forms) describe(f.stem().string(), f);

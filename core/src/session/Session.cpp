@@ -6,6 +6,7 @@
 
 #include "spinscape/core/Error.h"
 #include "spinscape/core/io/AtomicFile.h"
+#include "spinscape/core/io/ResourceDir.h"
 
 namespace spinscape::core {
 
@@ -144,7 +145,7 @@ void saveSession(const Session& session, const std::filesystem::path& path) {
 }
 
 std::filesystem::path exampleSessionPath() {
-    return std::filesystem::path(SPINSCAPE_RESOURCE_DIR) / "sessions" / "example.json";
+    return resourceDir() / "sessions" / "example.json";
 }
 
 }  // namespace spinscape::core

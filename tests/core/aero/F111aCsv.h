@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "SpinscapeTestPaths.h"
 
 namespace f111a_test {
 

@@ -8,6 +8,7 @@
 
 #include "spinscape/core/Error.h"
 #include "spinscape/core/aircraft/AircraftLoader.h"
+#include "SpinscapeTestPaths.h"
 
 using namespace spinscape::core;
 namespace fs = std::filesystem;

@@ -10,6 +10,7 @@
 #include <unsupported/Eigen/Polynomials>
 
 #include "spinscape/core/equations/EquationModel.h"
+#include "SpinscapeTestPaths.h"
 
 namespace spinscape::core::analysis::test {
 

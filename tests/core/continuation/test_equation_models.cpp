@@ -8,6 +8,7 @@
 #include "spinscape/core/continuation/Continuation.h"
 #include "spinscape/core/continuation/CurveIterator.h"
 #include "spinscape/core/equations/EquationModel.h"
+#include "SpinscapeTestPaths.h"
 
 namespace spinscape::core::continuation {
 namespace {

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "spinscape/core/equations/EquationModel.h"
+#include "SpinscapeTestPaths.h"
 
 namespace spinscape::core {
 namespace {

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "spinscape/core/equations/EquationModel.h"
+#include "SpinscapeTestPaths.h"
 
 namespace spinscape::core {
 namespace {

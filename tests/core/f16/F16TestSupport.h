@@ -9,6 +9,7 @@
 
 #include "spinscape/core/aircraft/AircraftLoader.h"
 #include "spinscape/core/aircraft/F16Aerodynamics.h"
+#include "SpinscapeTestPaths.h"
 
 namespace spinscape::core::testing {
 

@@ -12,6 +12,7 @@
 #include "spinscape/core/models/AlflexModel.h"
 #include "spinscape/core/models/MomentBalance.h"
 #include "spinscape/core/models/ModelRegistry.h"
+#include "SpinscapeTestPaths.h"
 
 namespace spinscape::core {
 namespace {

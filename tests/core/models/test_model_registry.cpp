@@ -6,6 +6,7 @@
 
 #include "spinscape/core/Error.h"
 #include "spinscape/core/models/ModelRegistry.h"
+#include "SpinscapeTestPaths.h"
 
 namespace spinscape::core {
 namespace {

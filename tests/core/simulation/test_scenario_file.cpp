@@ -8,6 +8,7 @@
 #include "TestSystems.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/simulation/ScenarioFile.h"
+#include "SpinscapeTestPaths.h"
 
 using namespace spinscape::core;
 using namespace spinscape::core::test;

@@ -18,6 +18,7 @@
 #include "spinscape/core/simulation/ScenarioFile.h"
 #include "spinscape/core/simulation/Simulator.h"
 #include "spinscape/core/trim/TrimConditions.h"
+#include "SpinscapeTestPaths.h"
 
 using namespace spinscape::core;
 

@@ -34,13 +34,27 @@ if(SPINSCAPE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Resources are found relative to the executables (core/src/io/ResourceDir.cpp), never by
+# a compiled-in path: <prefix>/share/spinscape/resources. The build tree has the installed
+# shape, its share/spinscape/resources a link to the source's resources/ (which tests use
+# directly through SpinscapeTestPaths.h).
+include(GNUInstallDirs)
+foreach(dir BINDIR LIBEXECDIR DATADIR)
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_${dir}}")
+    message(FATAL_ERROR "CMAKE_INSTALL_${dir} must be relative: the installed tree is relocatable")
+  endif()
+endforeach()
 set(SPINSCAPE_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
+set(SPINSCAPE_RESOURCE_SUBDIR "${CMAKE_INSTALL_DATADIR}/spinscape/resources")
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/spinscape)
+file(CREATE_LINK ${SPINSCAPE_RESOURCE_DIR} ${CMAKE_BINARY_DIR}/${SPINSCAPE_RESOURCE_SUBDIR} SYMBOLIC)
 
 add_subdirectory(core)
 if(NOT SPINSCAPE_CORE_ONLY)
   add_subdirectory(render)
   add_subdirectory(widgets)
   add_subdirectory(app)
+  include(cmake/SpinscapeInstall.cmake)
 endif()
 
 if(SPINSCAPE_BUILD_TESTS)

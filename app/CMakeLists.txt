@@ -1,16 +1,58 @@
-# spinscape: the GUI workstation and the headless command line in one program.
+# One `spinscape` command, two programs (docs/architecture.md, "One command, two programs"):
+#  - bin/spinscape: the numeric commands of app/cli over core alone - it loads no Qt, VTK
+#    or GL library, so a scripted study pays milliseconds per process, not ~100 ms;
+#  - libexec/spinscape/spinscape-studio: the workstation and the commands that draw (gui,
+#    render, run), plus every numeric command (a session's runs execute in-process).
+#    bin/spinscape execs it with the same argv for any command it does not hold itself.
 find_package(Qt6 REQUIRED COMPONENTS Widgets)
-file(GLOB_RECURSE SPINSCAPE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(spinscape ${SPINSCAPE_APP_SOURCES})
-target_include_directories(spinscape PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# app/cli files that draw (need the figure renderers, render/, widgets or Qt) go to the
+# studio only: the two commands listed, and any file including such headers (checked
+# when the glob changes, i.e. for new files). Every other app/cli file is numeric.
+file(GLOB_RECURSE cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+set(drawing_cli_sources
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/RenderCommand.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunCommand.cpp)
+foreach(source IN LISTS cli_sources)
+  file(STRINGS ${source} drawing_includes
+       REGEX "^#include [<\"](Q[A-Za-z]|qcustomplot|vtk|spinscape/(render|widgets)/|figures/|gui/)")
+  if(drawing_includes)
+    list(APPEND drawing_cli_sources ${source})
+  endif()
+endforeach()
+list(REMOVE_DUPLICATES drawing_cli_sources)
+set(numeric_cli_sources ${cli_sources})
+list(REMOVE_ITEM numeric_cli_sources ${drawing_cli_sources})
+
+# Compiled once, linked into both programs; an OBJECT library so no command's static
+# RegisterCommand is dropped by the linker.
+add_library(spinscape_cli OBJECT ${numeric_cli_sources} launcher/CommandLine.cpp)
+target_include_directories(spinscape_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(spinscape_cli PUBLIC spinscape::core PRIVATE spinscape_warnings)
+
+# The build tree has the installed layout (bin/, libexec/spinscape/, share/spinscape/), so
+# both programs find each other and the resources by relative paths in either place.
+set(SPINSCAPE_STUDIO_DIR ${CMAKE_INSTALL_LIBEXECDIR}/spinscape)
+file(RELATIVE_PATH studio_from_bin /prefix/${CMAKE_INSTALL_BINDIR}
+     /prefix/${SPINSCAPE_STUDIO_DIR}/spinscape-studio)
+
+add_executable(spinscape main.cpp launcher/StudioLauncher.cpp)
+target_link_libraries(spinscape PRIVATE spinscape_cli spinscape::core spinscape_warnings)
+set_source_files_properties(launcher/StudioLauncher.cpp PROPERTIES
+  COMPILE_DEFINITIONS SPINSCAPE_STUDIO_FROM_BIN="${studio_from_bin}")
+set_target_properties(spinscape PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+file(GLOB_RECURSE studio_sources CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/studio/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/figures/*.cpp)
+add_executable(spinscape-studio ${studio_sources} ${drawing_cli_sources})
 # render_glx_shim is compiled into the executable and exported (ENABLE_EXPORTS, i.e.
 # -rdynamic) so VTK's GLEW finds its GLX answers (docs/headless-rendering.md, fact 3).
 # The shim comes first: it carries libOSMesa, which must precede glvnd's libOpenGL (pulled
 # in by Qt and VTK) so GL 1.1 calls bind to OSMesa (fact 4; check with LD_DEBUG=bindings).
-target_link_libraries(spinscape PRIVATE
-  spinscape::render_glx_shim spinscape::widgets spinscape::render spinscape::core
+target_link_libraries(spinscape-studio PRIVATE
+  spinscape::render_glx_shim spinscape_cli spinscape::widgets spinscape::render spinscape::core
   Qt6::Widgets spinscape_warnings)
-# Commands register themselves from static objects in their own files; the sources are
-# compiled into the executable itself so none is dropped by the linker.
-set_target_properties(spinscape PROPERTIES
-  AUTOMOC ON ENABLE_EXPORTS ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set_target_properties(spinscape-studio PROPERTIES
+  AUTOMOC ON ENABLE_EXPORTS ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${SPINSCAPE_STUDIO_DIR})
+# `spinscape` is only useful with its other half present.
+add_dependencies(spinscape spinscape-studio)

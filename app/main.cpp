@@ -1,71 +1,31 @@
-// spinscape: one program for the GUI workstation and the headless command line.
+// spinscape: the one command users type. This program holds only the numeric commands
+// (app/cli: models, describe, trim, continue, ...), linked against core alone, so it loads
+// no Qt, VTK or GL library and a scripted study pays milliseconds per process. Everything
+// else - the workstation (no command, `gui`), `render`, `run` - lives in spinscape-studio,
+// which this program execs with the same arguments (docs/architecture.md, "One command,
+// two programs").
 //   spinscape                 the workstation on the built-in example session
-//                             (headless `run` of the same session when there is no display)
-//   spinscape <command> ...   a headless command (spinscape --help lists them)
+//   spinscape <command> ...   a command (spinscape --help lists them all)
 
-#include <cstdlib>
-#include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "cli/Command.h"
-#include "gui/Gui.h"
-#include "spinscape/core/Error.h"
-
-namespace {
-
-void printUsage() {
-    std::cout << "Usage: spinscape [<command> [options]]\n\n"
-                 "With no command, opens the workstation on the built-in example session;\n"
-                 "with no display, runs that session headless and writes its figures and data.\n\n"
-                 "Commands:\n";
-    for (const auto& c : spinscape::app::CommandRegistry::instance().all()) {
-        std::string name = c.name;
-        name.resize(12, ' ');
-        std::cout << "  " << name << c.summary << "\n";
-    }
-    std::cout << "\n`spinscape <command> --help` describes each command.\n";
-}
-
-bool hasDisplay() {
-    const char* display = std::getenv("DISPLAY");
-    const char* wayland = std::getenv("WAYLAND_DISPLAY");
-    return (display && *display) || (wayland && *wayland);
-}
-
-}  // namespace
+#include "launcher/CommandLine.h"
+#include "launcher/StudioLauncher.h"
 
 int main(int argc, char** argv) {
-    using spinscape::app::CommandRegistry;
-    std::vector<std::string> args(argv + 1, argv + argc);
-    if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
-        printUsage();
+    using namespace spinscape::app;
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    if (isTopLevelHelp(args)) {
+        // The studio holds every command, so its list is the complete one.
+        execStudio(argv);
+        printUsage(std::cout);
+        std::cout << "(only the numeric commands above are available: " << studioPath().string()
+                  << " is missing)\n";
         return 0;
     }
-    if (args.empty() || args[0] == "gui") {
-        if (!args.empty()) args.erase(args.begin());
-        if (hasDisplay()) return spinscape::app::runGui(argc, argv, args);
-        std::cerr << "spinscape: no display; running the example session headless\n";
-        args = {"run", "--example"};
-    }
-    const auto* command = CommandRegistry::instance().find(args[0]);
-    if (!command) {
-        std::cerr << "spinscape: unknown command '" << args[0] << "' (spinscape --help lists them)\n";
-        return 2;
-    }
-    std::vector<std::string> rest(args.begin() + 1, args.end());
-    if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
-        std::cout << command->help;
-        return 0;
-    }
-    try {
-        return command->run(rest);
-    } catch (const spinscape::core::InputError& e) {
-        std::cerr << "spinscape " << command->name << ": " << e.what() << "\n";
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "spinscape " << command->name << ": internal error: " << e.what() << "\n";
-        return 3;
-    }
+    if (args.empty() || !CommandRegistry::instance().find(args[0])) return execStudio(argv);
+    return runCommand(args);
 }

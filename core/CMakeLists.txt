@@ -15,8 +15,9 @@ target_include_directories(spinscape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(spinscape_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE PkgConfig::MUPARSER spinscape_warnings)
-# The source tree's resources/ is compiled into one file only, so no other compile line
-# carries an absolute path and checkouts in different folders share ccache objects.
+# Resources are looked up relative to the executable (share/spinscape/resources above it):
+# a relative path, the same in every checkout and prefix, so ccache objects are shared and
+# an installed tree can be moved.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/io/ResourceDir.cpp PROPERTIES
-  COMPILE_DEFINITIONS SPINSCAPE_SOURCE_RESOURCE_DIR="${SPINSCAPE_RESOURCE_DIR}")
+  COMPILE_DEFINITIONS SPINSCAPE_RESOURCE_SUBDIR="${SPINSCAPE_RESOURCE_SUBDIR}")
 set_target_properties(spinscape_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -15,6 +15,8 @@ packages=(
   qt6-base-dev qt6-qpa-plugins libqcustomplot-dev libqcustomplot2.1-qt6 fonts-dejavu-core
   # tests and benchmarks; Xvfb for the GUI smoke test
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  # packaging: cpack -G DEB computes the dependencies with dpkg-shlibdeps
+  dpkg-dev
 )
 
 if [[ "${SPINSCAPE_SKIP_APT:-0}" == "1" ]]; then

@@ -12,7 +12,8 @@ target_link_libraries(spinscape_cli_tests PRIVATE
   GTest::gtest GTest::gtest_main spinscape_warnings)
 set_target_properties(spinscape_cli_tests PROPERTIES ENABLE_EXPORTS ON)
 target_include_directories(spinscape_cli_tests PRIVATE ${SPINSCAPE_TEST_PATHS_DIR})
-add_dependencies(spinscape_cli_tests spinscape)
+# The studio (a dependency of spinscape) and the man page: test_install.cpp installs the tree.
+add_dependencies(spinscape_cli_tests spinscape spinscape_man_page)
 gtest_discover_tests(spinscape_cli_tests
   PROPERTIES LABELS cli ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
   DISCOVERY_TIMEOUT 60)

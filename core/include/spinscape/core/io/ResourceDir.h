@@ -1,13 +1,19 @@
 #pragma once
-// Where Spinscape's data (models, sessions, scenarios, meshes) live.
+// Where Spinscape's data (models, sessions, scenarios, meshes) live: found from the running
+// executable, so an installed tree can be moved (relocatable), never from a path compiled in.
 
 #include <filesystem>
 
 namespace spinscape::core {
 
-/// The resources folder: $SPINSCAPE_RESOURCE_DIR when set and not empty, else the source
-/// tree's resources/ this build was configured from. Kept out of every compile line (one
-/// translation unit holds the path) so build folders of different checkouts share ccache.
+/// The running program's own file (/proc/self/exe, symlinks resolved); empty if unknown.
+std::filesystem::path executablePath();
+
+/// The resources folder: $SPINSCAPE_RESOURCE_DIR when set and not empty; else
+/// <prefix>/share/spinscape/resources for the nearest <prefix> up to three folders above
+/// the executable (bin/spinscape, libexec/spinscape/spinscape-studio, and the test
+/// programs of the build tree, which mirrors the installed layout). Throws InputError
+/// naming the places looked at when there is none.
 std::filesystem::path resourceDir();
 
 }  // namespace spinscape::core

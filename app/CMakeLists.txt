@@ -31,7 +31,6 @@ target_link_libraries(spinscape_cli PUBLIC spinscape::core PRIVATE spinscape_war
 
 # The build tree has the installed layout (bin/, libexec/spinscape/, share/spinscape/), so
 # both programs find each other and the resources by relative paths in either place.
-set(SPINSCAPE_STUDIO_DIR ${CMAKE_INSTALL_LIBEXECDIR}/spinscape)
 file(RELATIVE_PATH studio_from_bin /prefix/${CMAKE_INSTALL_BINDIR}
      /prefix/${SPINSCAPE_STUDIO_DIR}/spinscape-studio)
 

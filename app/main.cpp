@@ -3,7 +3,9 @@
 //                             (headless `run` of the same session when there is no display)
 //   spinscape <command> ...   a headless command (spinscape --help lists them)
 
+#include <algorithm>
 #include <cstdlib>
+#include <new>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -26,6 +28,16 @@ void printUsage() {
         std::cout << "  " << name << c.summary << "\n";
     }
     std::cout << "\n`spinscape <command> --help` describes each command.\n";
+}
+
+// An error is one line of readable length, whatever text (a 1 MB expression, a newline in
+// a file name) it quotes.
+std::string oneLine(const std::string& message) {
+    std::string out = message.substr(0, std::min<std::size_t>(message.size(), 1000));
+    for (char& c : out)
+        if (c == '\n' || c == '\r') c = ' ';
+    if (message.size() > 1000) out += "... (message cut)";
+    return out;
 }
 
 bool hasDisplay() {
@@ -62,10 +74,14 @@ int main(int argc, char** argv) {
     try {
         return command->run(rest);
     } catch (const spinscape::core::InputError& e) {
-        std::cerr << "spinscape " << command->name << ": " << e.what() << "\n";
+        std::cerr << "spinscape " << command->name << ": " << oneLine(e.what()) << "\n";
         return 2;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "spinscape " << command->name << ": out of memory (the work limits were lifted "
+                  << "with --allow-large?)\n";
+        return 3;
     } catch (const std::exception& e) {
-        std::cerr << "spinscape " << command->name << ": internal error: " << e.what() << "\n";
+        std::cerr << "spinscape " << command->name << ": internal error: " << oneLine(e.what()) << "\n";
         return 3;
     }
 }

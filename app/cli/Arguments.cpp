@@ -1,10 +1,10 @@
 #include "cli/Arguments.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 
+#include "cli/OptionValues.h"
 #include "spinscape/core/Error.h"
+#include "spinscape/core/io/NumberText.h"
 
 namespace spinscape::app {
 
@@ -31,7 +31,7 @@ Arguments::Arguments(const std::vector<std::string>& args, const std::vector<Opt
             name = name.substr(0, eq);
         }
         const OptionSpec* spec = findSpec(name);
-        if (!spec) throw InputError("unknown option --" + name + " (see --help)");
+        if (!spec) throw InputError("unknown option --" + core::excerpt(name, 40) + " (see --help)");
         std::string v;
         if (spec->takes_value) {
             if (inline_value) {
@@ -41,6 +41,7 @@ Arguments::Arguments(const std::vector<std::string>& args, const std::vector<Opt
             } else {
                 throw InputError("option --" + name + " needs a value");
             }
+            checkOptionValue(name, v);
         } else if (inline_value) {
             throw InputError("option --" + name + " takes no value");
         }
@@ -79,49 +80,53 @@ std::optional<double> Arguments::optionalNumber(const std::string& name) const {
 }
 
 int Arguments::integer(const std::string& name, int fallback) const {
-    auto v = optionalNumber(name);
-    if (!v) return fallback;
-    if (*v != std::floor(*v) || std::abs(*v) > 1e9)
-        throw InputError("--" + name + ": '" + *value(name) + "' is not an integer");
-    return static_cast<int>(*v);
+    if (auto v = value(name)) return static_cast<int>(parseWhole(*v, "--" + name, -1000000000, 1000000000));
+    return fallback;
 }
+
+std::string quoted(const std::string& text) { return "'" + core::excerpt(text) + "'"; }
 
 double parseNumber(const std::string& text, const std::string& what) {
     if (text.empty()) throw InputError(what + ": empty value, expected a number");
-    errno = 0;
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
-        throw InputError(what + ": '" + text + "' is not a finite number");
-    return v;
+    if (auto v = core::parseNumberText(text)) return *v;
+    throw InputError(what + ": " + quoted(text) +
+                     " is not a finite decimal number (e.g. 12, -0.5, 2.5e-3)");
+}
+
+long long parseWhole(const std::string& text, const std::string& what, long long lo, long long hi) {
+    const double v = parseNumber(text, what);
+    if (v != std::floor(v))
+        throw InputError(what + ": " + quoted(text) + " is not a whole number");
+    if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
+        throw InputError(what + ": " + quoted(text) + " must be between " + std::to_string(lo) +
+                         " and " + std::to_string(hi));
+    return static_cast<long long>(v);
 }
 
 std::pair<int, int> parseSize(const std::string& text, const std::string& what) {
     const auto x = text.find('x');
     if (x == std::string::npos)
-        throw InputError(what + ": '" + text + "' is not WIDTHxHEIGHT (e.g. 800x600)");
-    const double w = parseNumber(text.substr(0, x), what + " width");
-    const double h = parseNumber(text.substr(x + 1), what + " height");
-    auto valid = [](double v) { return v >= 1 && v <= 16384 && v == std::floor(v); };
-    if (!valid(w) || !valid(h))
-        throw InputError(what + ": '" + text + "' must be whole pixels between 1 and 16384");
+        throw InputError(what + ": " + quoted(text) + " is not WIDTHxHEIGHT (e.g. 800x600)");
+    const auto w = parseWhole(text.substr(0, x), what + " width", 1, 16384);
+    const auto h = parseWhole(text.substr(x + 1), what + " height", 1, 16384);
     return {static_cast<int>(w), static_cast<int>(h)};
 }
 
 std::pair<std::string, double> parseAssignment(const std::string& text, const std::string& what) {
     const auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0)
-        throw InputError(what + ": '" + text + "' is not NAME=VALUE");
-    return {text.substr(0, eq), parseNumber(text.substr(eq + 1), what + " " + text.substr(0, eq))};
+        throw InputError(what + ": " + quoted(text) + " is not NAME=VALUE");
+    const std::string name = text.substr(0, eq);
+    return {name, parseNumber(text.substr(eq + 1), what + " " + core::excerpt(name, 40))};
 }
 
 std::pair<double, double> parseRange(const std::string& text, const std::string& what) {
     // The first ':' after position 0 separates, so "-20:20" works.
     const auto colon = text.find(':', 1);
-    if (colon == std::string::npos) throw InputError(what + ": '" + text + "' is not LOW:HIGH");
+    if (colon == std::string::npos) throw InputError(what + ": " + quoted(text) + " is not LOW:HIGH");
     const double lo = parseNumber(text.substr(0, colon), what + " low");
     const double hi = parseNumber(text.substr(colon + 1), what + " high");
-    if (!(lo < hi)) throw InputError(what + ": '" + text + "' needs LOW < HIGH");
+    if (!(lo < hi)) throw InputError(what + ": " + quoted(text) + " needs LOW < HIGH");
     return {lo, hi};
 }
 

@@ -11,7 +11,10 @@
 #include "cli/Command.h"
 #include "cli/ModelOptions.h"
 #include "spinscape/core/Error.h"
+#include "spinscape/core/WorkLimit.h"
 #include "spinscape/core/io/AtomicFile.h"
+#include "spinscape/core/io/InputFile.h"
+#include "spinscape/core/io/JsonInput.h"
 #include "spinscape/core/models/ModelRegistry.h"
 #include "spinscape/core/simulation/Basin.h"
 #include "spinscape/core/simulation/JsonCursor.h"
@@ -48,7 +51,11 @@ Jobs and chunks:
   --job FILE             run a job file (written by --write-job) instead of the options
   --write-job FILE       write the job as JSON and exit
   --chunks NXxNY         with --write-job: write NX*NY chunk job files FILE.0.json, ...
-  --merge FILE,FILE,...  merge chunk result JSON files (with --json/--output)
+  --merge FILE,FILE,...  merge chunk result JSON files (with --json/--output); a cell in two
+                         files (a chunk merged twice) is an error
+Limits (refused before the run; --allow-large lifts them): 1e6 cells, 1e9 RK4 steps in all
+cells (cells x duration / dt), 1024 chunk files.
+  --allow-large          lift the limits
 Output:
   --output FILE          CSV, one row per cell (i, j, axis values, label, ...)
   --json FILE            JSON grid result (labels, cells, job)
@@ -64,9 +71,7 @@ core::BasinAxis parseAxis(const std::string& text, const std::string& option) {
     const auto [lo, hi] = parseRange(text.substr(eq + 1, c2 - eq - 1), option);
     a.lo = lo;
     a.hi = hi;
-    const double n = parseNumber(text.substr(c2 + 1), option);
-    if (n < 1 || n > 100000 || n != std::floor(n)) throw InputError(option + ": N must be 1..100000");
-    a.count = static_cast<int>(n);
+    a.count = static_cast<int>(parseWhole(text.substr(c2 + 1), option + " N", 1, 100000));
     return a;
 }
 
@@ -88,6 +93,7 @@ std::vector<OptionSpec> basinSpecs() {
     for (const char* o : {"x", "y", "duration", "integrator", "dt", "find-equilibria", "distance-tol",
                           "threads", "job", "write-job", "chunks", "merge", "output", "json"})
         specs.push_back({o});
+    specs.push_back(kAllowLargeSpec);
     specs.push_back({"equilibrium", true, true});
     return specs;
 }
@@ -116,11 +122,13 @@ core::BasinJob jobFromOptions(const Arguments& a, const ModelSelection& m) {
     if (auto i = a.value("integrator")) job.integrator.kind = core::parseIntegratorKind(*i, "--integrator");
     job.integrator.dt = a.number("dt", 0.01);
     job.classifier.distance_tol = a.number("distance-tol", job.classifier.distance_tol);
+    job.allow_large = a.has("allow-large");
     for (const auto& text : a.values("equilibrium"))
         job.classifier.equilibria.push_back(parseEquilibrium(text, *m.system, m.state));
     if (a.has("find-equilibria")) {
         core::MultiStartOptions o;
         o.starts = a.integer("find-equilibria", 64);
+        core::checkWork(o.starts, core::kMultiStarts, "--find-equilibria", job.allow_large);
         int k = 0;
         for (const auto& f : core::multiStartEquilibria(*m.system, m.parameters, o)) {
             const std::string label = "eq" + std::to_string(k++);
@@ -139,34 +147,44 @@ core::BasinJob jobFromOptions(const Arguments& a, const ModelSelection& m) {
     return job;
 }
 
+/// The chunk result files of --merge: comma-separated, none empty.
+std::vector<std::string> mergeFiles(const std::string& list) {
+    std::vector<std::string> files;
+    std::stringstream in(list);
+    for (std::string file; std::getline(in, file, ',');) {
+        if (file.empty()) throw InputError("--merge: " + quoted(list) + " has an empty file name");
+        files.push_back(file);
+    }
+    if (files.empty() || list.back() == ',') throw InputError("--merge: give FILE,FILE,... (basin --json results)");
+    return files;
+}
+
 /// Merges chunk results (JSON written by --json) into one grid.
 int mergeResults(const Arguments& a) {
-    std::stringstream list(a.required("merge"));
-    std::string file;
+    if (!a.has("output") && !a.has("json")) throw InputError("--merge: give --output FILE.csv and/or --json FILE");
+    for (const char* o : {"output", "json"})
+        if (auto f = a.value(o)) core::checkWritable(*f);
     std::shared_ptr<const core::DynamicalSystem> system;
     core::BasinResult merged;
     bool first = true;
-    while (std::getline(list, file, ',')) {
-        const auto j = core::readJsonFile(file);
-        const core::JsonCursor root(j, file);
-        const core::JsonCursor job_json = root.child("job");
-        if (!system)
-            system = core::loadModel(job_json.string("model", ""), job_json.string("formulation", ""));
-        core::BasinResult r;
-        r.job = core::basinJobFromJson(job_json.value(), file, *system);
-        r.labels = j.value("labels", std::vector<std::string>{});
-        const core::JsonCursor cells = root.child("cells");
-        r.cells.resize(cells.size());
-        for (size_t k = 0; k < cells.size(); ++k)
-            r.cells[k].label = static_cast<int>(cells.at(k).number());
-        r.seconds = root.number("seconds", 0.0);
+    for (const std::string& file : mergeFiles(a.required("merge"))) {
+        const auto j = core::readJsonInput(file, "basin result file");
+        if (!system) {
+            const core::JsonCursor job_json = core::JsonCursor(j, file).child("job");
+            system = loadModelReporting(job_json.string("model", ""), job_json.string("formulation", ""));
+        }
+        core::BasinResult r = core::basinResultFromJson(j, file, *system, a.has("allow-large"));
         if (first) {
             merged = r;
             merged.job.i_begin = merged.job.j_begin = 0;
             merged.job.i_end = merged.job.j_end = -1;
             first = false;
         } else {
-            merged.merge(r);
+            try {
+                merged.merge(r);
+            } catch (const InputError& e) {
+                throw InputError(file + ": " + e.what());
+            }
         }
     }
     writeOutputs(a, merged, *system);
@@ -175,17 +193,20 @@ int mergeResults(const Arguments& a) {
 
 int runBasinCommand(const std::vector<std::string>& args) {
     const Arguments a(args, basinSpecs(), "basin");
+    rejectPositionals(a);
+    core::allowPathsOutsideModelFolder(a.has("allow-outside-paths"));
     if (a.has("merge")) return mergeResults(a);
     for (const char* o : {"output", "json", "write-job"})
         if (auto f = a.value(o)) core::checkWritable(*f);
     std::shared_ptr<const core::DynamicalSystem> system;
     core::BasinJob job;
     if (auto file = a.value("job")) {
-        const auto j = core::readJsonFile(*file);
-        const std::string model = j.value("model", "");
+        const auto j = core::readJsonInput(*file, "basin job file");
+        const core::JsonCursor root(j, *file);
+        const std::string model = root.string("model", "");
         if (model.empty()) throw InputError(*file + ": /model: missing");
-        system = core::loadModel(model, j.value("formulation", ""));
-        job = core::basinJobFromJson(j, *file, *system);
+        system = loadModelReporting(model, root.string("formulation", ""));
+        job = core::basinJobFromJson(j, *file, *system, a.has("allow-large"));
     } else {
         const ModelSelection m = selectModel(a);
         system = m.system;
@@ -194,6 +215,7 @@ int runBasinCommand(const std::vector<std::string>& args) {
     if (auto out = a.value("write-job")) {
         if (auto c = a.value("chunks")) {
             const auto [nx, ny] = parseSize(*c, "--chunks");
+            core::checkWork(static_cast<double>(nx) * ny, core::kChunkFiles, "--chunks " + *c, a.has("allow-large"));
             const auto chunks = job.split(nx, ny);
             for (size_t k = 0; k < chunks.size(); ++k)
                 core::writeFileAtomically(*out + "." + std::to_string(k) + ".json",

@@ -6,6 +6,8 @@
 
 #include "cli/ModelOptions.h"
 #include "spinscape/core/Error.h"
+#include "spinscape/core/WorkLimit.h"
+#include "spinscape/core/io/NumberText.h"
 #include "spinscape/core/analysis/Discovery.h"
 #include "spinscape/core/continuation/ResultIO.h"
 #include "spinscape/core/io/AtomicFile.h"
@@ -32,26 +34,38 @@ LoadedSystem loadSystem(const Arguments& args) {
 }
 
 ParameterRange parseParameterRange(const core::DynamicalSystem& system, const std::string& text,
-                                   const std::string& option) {
+                                   const std::string& option, bool within_model) {
     const auto eq = text.find('=');
-    if (eq == std::string::npos || eq == 0)
-        throw InputError(option + ": '" + text + "' is not NAME=LOW:HIGH (e.g. delta_a=-20:20)");
+    if (eq == 0 || (eq == std::string::npos && !within_model))
+        throw InputError(option + ": " + quoted(text) + " is not NAME=LOW:HIGH (e.g. delta_a=-20:20)");
     ParameterRange r;
     r.name = text.substr(0, eq);
     const auto k = system.parameterIndex(r.name);
-    if (!k) throw InputError(option + ": '" + r.name + "' is not a parameter of " + system.name());
+    if (!k) throw InputError(option + ": '" + core::excerpt(r.name, 40) + "' is not a parameter of " + system.name());
     r.index = *k;
-    const auto [lo, hi] = parseRange(text.substr(eq + 1), option + " " + r.name);
     const core::Variable& v = system.parameters()[static_cast<std::size_t>(r.index)];
+    const double lo_model = v.toDisplay(v.lower), hi_model = v.toDisplay(v.upper);
+    const std::string model_range = "[" + shortNumber(lo_model) + ", " + shortNumber(hi_model) + "] " + v.display_unit;
+    if (eq == std::string::npos) {
+        if (!std::isfinite(v.lower) || !std::isfinite(v.upper))
+            throw InputError(option + " " + r.name + ": the model gives no range for " + r.name +
+                             "; give " + r.name + "=LOW:HIGH");
+        r.min = v.lower;
+        r.max = v.upper;
+        return r;
+    }
+    const auto [lo, hi] = parseRange(text.substr(eq + 1), option + " " + r.name);
     r.min = v.fromDisplay(lo);
     r.max = v.fromDisplay(hi);
+    if (within_model && (r.min < v.lower || r.max > v.upper))
+        throw InputError(option + " " + core::excerpt(text, 60) + ": " + r.name + " must stay in the model's range " + model_range);
     return r;
 }
 
 std::vector<OptionSpec> continuationOptionSpecs() {
     return {{"model"},        {"formulation"}, {"set", true, true}, {"method"},   {"ds"},
             {"ds-min"},       {"ds-max"},      {"max-steps"},       {"tolerance"}, {"detection"},
-            {"scaling"}};
+            {"scaling"},      {"allow-outside-paths", false}, kAllowLargeSpec};
 }
 
 const char* const kContinuationOptionsHelp =
@@ -61,11 +75,15 @@ const char* const kContinuationOptionsHelp =
     "  --set NAME=VALUE       fix a parameter (or a start state) in display units; repeatable\n"
     "  --method pal|kubicek   pseudo-arclength (default) or Kubicek's local parameterisation\n"
     "  --ds X, --ds-min X, --ds-max X   initial, smallest, largest step (scaled arclength)\n"
-    "  --max-steps N          points per direction (default 10000)\n"
+    "  --max-steps N          points per direction (default 10000; at most 1e6 without\n"
+    "                         --allow-large)\n"
+    "  --ds-max X below the default --ds lowers ds to it (and --ds-min above raises it)\n"
     "  --tolerance X          Newton tolerance (default 1e-9)\n"
     "  --detection off|eigenvalues|detect|locate   work per point (default locate)\n"
     "  --scaling internal|display   arclength in SI/radians or in display units (default\n"
-    "                         display: 1 deg, 1 deg/s, 1 ft/s weigh the same)\n";
+    "                         display: 1 deg, 1 deg/s, 1 ft/s weigh the same)\n"
+    "  --allow-outside-paths  let the model file name tables outside its own folder\n"
+    "  --allow-large          lift the work limits (--max-steps, --starts)\n";
 
 cont::ContinuationOptions continuationOptionsFrom(const Arguments& args) {
     cont::ContinuationOptions o;
@@ -82,8 +100,12 @@ cont::ContinuationOptions continuationOptionsFrom(const Arguments& args) {
     o.ds = args.number("ds", o.ds);
     o.ds_min = args.number("ds-min", o.ds_min);
     o.ds_max = args.number("ds-max", o.ds_max);
+    // A default that conflicts with a given bound yields to it; two given values must agree.
     if (o.ds > o.ds_max && !args.has("ds-max")) o.ds_max = o.ds;
+    if (o.ds > o.ds_max && !args.has("ds")) o.ds = o.ds_max;
+    if (o.ds < o.ds_min && !args.has("ds")) o.ds = o.ds_min;
     o.max_steps = args.integer("max-steps", o.max_steps);
+    core::checkWork(o.max_steps, core::kContinuationPoints, "--max-steps", args.has("allow-large"));
     o.newton_tolerance = args.number("tolerance", o.newton_tolerance);
     try {
         o.validate();

@@ -34,8 +34,10 @@ struct ParameterRange {
     std::string name;
     double min = 0.0, max = 0.0;  ///< internal units
 };
+/// With within_model = true (continue), NAME alone takes the model file's [min, max] and a
+/// range outside it is refused, as --set refuses a value outside it.
 ParameterRange parseParameterRange(const core::DynamicalSystem& system, const std::string& text,
-                                   const std::string& option);
+                                   const std::string& option, bool within_model = false);
 
 /// Option specs and help text shared by the three commands.
 std::vector<OptionSpec> continuationOptionSpecs();

@@ -8,6 +8,7 @@
 #include "cli/Command.h"
 #include "cli/ContinuationCli.h"
 #include "spinscape/core/Error.h"
+#include "spinscape/core/WorkLimit.h"
 #include "spinscape/core/analysis/BranchDiscovery.h"
 #include "spinscape/core/analysis/SurfaceIO.h"
 #include "spinscape/core/continuation/Continuation.h"
@@ -25,7 +26,8 @@ const char* const kHelp =
     "Usage: spinscape continue --model M --free NAME=LO:HI [options]\n\n"
     "One-parameter continuation of equilibria f(x, NAME) = 0 from a start point, with\n"
     "stability (S/U/L labels) and special points (LP, HB, BP, EP) at every point.\n\n"
-    "  --free NAME=LO:HI      the free parameter and its range (display units)\n"
+    "  --free NAME=LO:HI      the free parameter and its range (display units), inside the\n"
+    "                         model's range (describe lists it); NAME alone: that whole range\n"
     "  --start S              trivial|default (the model's default state), trim (equilibrium\n"
     "                         trim from the default state), FILE.json (a results file: its\n"
     "                         first special point, FILE.json#N for the N-th; or {\"state\":\n"
@@ -37,7 +39,9 @@ const char* const kHelp =
     "  --starts N             random starts per search value (default 64)\n"
     "  --output FILE.csv      one row per point: parameters, states (name[unit]), stability\n"
     "  --special FILE.json    branches, special points, options and this run (reproducible)\n"
-    "  --show STATE           state shown in the summary (default: the first state)\n";
+    "  --show STATE           state shown in the summary (default: the first state)\n"
+    "Exit status: 0 with points, 1 when no point converged (e.g. stop not-converging: the\n"
+    "reason on stderr; the files are still written), 2 for bad input.\n";
 
 const char* const kExample =
     "\nExample:\n"
@@ -81,7 +85,7 @@ int run(const std::vector<std::string>& argv) {
     checkOutputs(args, {"output", "special"});
     const LoadedSystem loaded = loadSystem(args);
     const auto& sys = *loaded.system;
-    const ParameterRange free = parseParameterRange(sys, args.required("free"), "--free");
+    const ParameterRange free = parseParameterRange(sys, args.required("free"), "--free", true);
     const cont::ContinuationOptions options = continuationOptionsFrom(args);
     Vector p = loaded.parameters;
     std::string note;
@@ -110,7 +114,7 @@ int run(const std::vector<std::string>& argv) {
         d.multistart = args.has("discover");
         d.switch_at_branch_points = args.has("switch");
         d.discovery.random_starts = args.integer("starts", 64);
-        if (d.discovery.random_starts < 1) throw InputError("--starts: must be at least 1");
+        core::checkWork(d.discovery.random_starts, core::kMultiStarts, "--starts", args.has("allow-large"));
         auto result = an::discoverBranches(problem, options, d);
         for (auto& db : result.branches) {
             branches.push_back(std::move(db.branch));
@@ -134,6 +138,17 @@ int run(const std::vector<std::string>& argv) {
     }
     // One line: the summary, then what was done to the start (if anything).
     std::cout << summary(sys, branches, free.index, shown) << (note.empty() ? "" : " [" + note + "]") << "\n";
+    // Success needs points: a run that converged nowhere (not even at its start) failed.
+    std::size_t points = 0;
+    for (const auto& b : branches) points += b.points.size();
+    if (points == 0) {
+        std::cerr << "spinscape continue: no point converged (stop: "
+                  << (branches.empty() ? std::string("no branch")
+                                       : cont::toString(branches[0].stop_backward) + "/" +
+                                             cont::toString(branches[0].stop_forward))
+                  << ")\n";
+        return 1;
+    }
     return 0;
 }
 

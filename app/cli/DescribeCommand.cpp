@@ -35,12 +35,13 @@ std::string line(const core::Variable& v, size_t name_w, size_t unit_w) {
 
 int runDescribe(const std::vector<std::string>& args) {
     // No --set/--state: describe lists the model's defaults, so values would be ignored.
-    const Arguments a(args, {{"model"}, {"formulation"}, {"json", false}}, "describe");
+    const Arguments a(args, {{"model"}, {"formulation"}, {"json", false}, {"allow-outside-paths", false}}, "describe");
     rejectPositionals(a);
     const ModelSelection m = selectModel(a);
     const auto& s = *m.system;
     if (a.has("json")) {
-        nlohmann::json j{{"name", s.name()}, {"exact_jacobian", s.hasExactJacobian()}};
+        nlohmann::json j{{"name", s.name()}, {"description", m.description},
+                         {"exact_jacobian", s.hasExactJacobian()}};
         for (const auto& [key, vars] : {std::pair{"states", &s.states()}, std::pair{"parameters", &s.parameters()},
                                         std::pair{"outputs", &s.outputs()}}) {
             j[key] = nlohmann::json::array();
@@ -59,6 +60,7 @@ int runDescribe(const std::vector<std::string>& args) {
         return 0;
     }
     std::cout << s.name() << (s.hasExactJacobian() ? " (exact Jacobian)" : " (differenced Jacobian)") << "\n";
+    if (!m.description.empty()) std::cout << m.description << "\n";
     size_t name_w = 0, unit_w = 0;
     for (const auto* vars : {&s.states(), &s.parameters(), &s.outputs()})
         for (const auto& v : *vars) {

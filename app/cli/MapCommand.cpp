@@ -69,11 +69,17 @@ an::FoldCurveMethod parseFoldCurves(const std::string& t) {
     throw InputError("--fold-curves: '" + t + "' (choices: two-parameter, located, off)");
 }
 
+/// --grid WxH, each side in [2, 2001]: checked before any work.
+std::pair<int, int> countGrid(const Arguments& args) {
+    const auto [w, h] = parseSize(args.value("grid").value_or("41x41"), "--grid");
+    if (w < 2 || h < 2 || w > 2001 || h > 2001) throw InputError("--grid: each side must be in [2, 2001]");
+    return {w, h};
+}
+
 an::CatastropheMap countMap(const core::DynamicalSystem& sys, const Arguments& args,
                             const ParameterRange& r1, const ParameterRange& r2, const Vector& p,
                             const an::EquilibriumSurface& surface) {
-    const auto [w, h] = parseSize(args.value("grid").value_or("41x41"), "--grid");
-    if (w < 2 || h < 2 || w > 2001 || h > 2001) throw InputError("--grid: each side must be in [2, 2001]");
+    const auto [w, h] = countGrid(args);
     an::CountGridOptions o;
     o.parameter1 = r1.index;
     o.parameter2 = r2.index;
@@ -102,6 +108,7 @@ int run(const std::vector<std::string>& argv) {
         throw InputError("unexpected argument '" + args.positionals().front() + "' (see --help)");
     args.required("output");
     checkOutputs(args, {"output", "csv", "counts"});
+    countGrid(args);
     const LoadedSystem loaded = loadSystem(args);
     const auto& sys = *loaded.system;
     const ParameterRange r1 = parseParameterRange(sys, args.required("free"), "--free");

@@ -4,11 +4,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "spinscape/core/Error.h"
 #include "spinscape/core/equations/EquationJson.h"
 #include "spinscape/core/io/AtomicFile.h"
+#include "spinscape/core/io/InputFile.h"
+#include "spinscape/core/io/NumberText.h"
 #include "spinscape/core/models/ModelRegistry.h"
 
 namespace spinscape::app {
@@ -20,14 +23,16 @@ bool ModelSelection::wasAssigned(const std::string& name) const {
 }
 
 std::vector<OptionSpec> modelOptionSpecs() {
-    return {{"model"}, {"formulation"}, {"set", true, true}, {"state", true, true}};
+    return {{"model"}, {"formulation"}, {"set", true, true}, {"state", true, true},
+            {"allow-outside-paths", false}};
 }
 
 #define SPINSCAPE_MODEL_SELECTION_HELP \
     "  --model NAME|FILE      built-in model (spinscape models lists them) or a model file path,\n" \
     "                         e.g. --model f111a, --model resources/models/normal_forms/cusp.json\n" \
     "  --formulation F        aircraft: wind8 (default), body12, wind6, wind5; alflex: alflex5\n" \
-    "                         (default), alflex7; none for equation models. e.g. --formulation wind6\n"
+    "                         (default), alflex7; none for equation models. e.g. --formulation wind6\n" \
+    "  --allow-outside-paths  let the model file name table files outside its own folder\n"
 
 #define SPINSCAPE_MODEL_VALUES_HELP \
     "  --set NAME=VALUE       a parameter (or a state) in its display unit: angles deg, rates deg/s,\n" \
@@ -57,11 +62,7 @@ void checkModelFileSyntax(const std::string& model) {
         model.find('/') != std::string::npos || (model.size() > 5 && model.ends_with(".json"));
     std::error_code ec;
     if (!looks_like_path || !std::filesystem::is_regular_file(model, ec)) return;
-    std::ifstream in(model, std::ios::binary);
-    if (!in) return;
-    std::ostringstream text;
-    text << in.rdbuf();
-    core::parseJsonDocument(text.str(), model);
+    core::parseJsonDocument(core::readInputFile(model, "the model file"), model);
 }
 
 // The internal value of a display value, refused outside the variable's declared range
@@ -81,19 +82,20 @@ void applyAssignment(const core::DynamicalSystem& system, const std::string& tex
                      const std::string& option, bool allow_parameters, core::Vector& x,
                      core::Vector& p, std::string* name_out) {
     const auto [name, value] = parseAssignment(text, option);
+    const std::string shown = core::excerpt(text, 60), shown_name = core::excerpt(name, 40);
     if (allow_parameters) {
         if (auto k = system.parameterIndex(name)) {
-            p[*k] = inRange(system.parameters()[static_cast<size_t>(*k)], value, option + " " + text);
+            p[*k] = inRange(system.parameters()[static_cast<size_t>(*k)], value, option + " " + shown);
             if (name_out) *name_out = name;
             return;
         }
     }
     if (auto i = system.stateIndex(name)) {
-        x[*i] = inRange(system.states()[static_cast<size_t>(*i)], value, option + " " + text);
+        x[*i] = inRange(system.states()[static_cast<size_t>(*i)], value, option + " " + shown);
         if (name_out) *name_out = name;
         return;
     }
-    throw InputError(option + " " + text + ": '" + name + "' is not a " +
+    throw InputError(option + " " + shown + ": '" + shown_name + "' is not a " +
                      (allow_parameters ? "parameter or state" : "state") + " of " + system.name() +
                      (allow_parameters ? " (parameters: " + names(system.parameters()) + "; " : " (") +
                      "states: " + names(system.states()) + ")");
@@ -101,7 +103,7 @@ void applyAssignment(const core::DynamicalSystem& system, const std::string& tex
 
 void rejectPositionals(const Arguments& args) {
     if (!args.positionals().empty())
-        throw InputError("unexpected argument '" + args.positionals().front() + "' (see --help)");
+        throw InputError("unexpected argument '" + core::excerpt(args.positionals().front()) + "' (see --help)");
 }
 
 std::string withModelOptionsHelp(const std::string& help) {
@@ -112,12 +114,24 @@ std::string withModelOptionsHelp(const std::string& help) {
     return h;
 }
 
+std::shared_ptr<const core::DynamicalSystem> loadModelReporting(const std::string& model,
+                                                                const std::string& formulation,
+                                                                std::string* description) {
+    static std::set<std::string> printed;  // a session loads one model many times
+    core::LoadedModel m = core::loadModelWithInfo(model, formulation);
+    for (const auto& w : m.warnings)
+        if (printed.insert(w).second) std::cerr << "warning: " << w << "\n";
+    if (description) *description = m.description;
+    return std::shared_ptr<const core::DynamicalSystem>(std::move(m.system));
+}
+
 ModelSelection selectModel(const Arguments& args) {
     ModelSelection s;
     s.model = args.required("model");
     s.formulation = args.value("formulation").value_or("");
+    core::allowPathsOutsideModelFolder(args.has("allow-outside-paths"));
     checkModelFileSyntax(s.model);
-    s.system = std::shared_ptr<const core::DynamicalSystem>(core::loadModel(s.model, s.formulation));
+    s.system = loadModelReporting(s.model, s.formulation, &s.description);
     s.state = s.system->defaultState();
     s.parameters = s.system->defaultParameters();
     for (const auto& [option, allow_p] : {std::pair{"set", true}, std::pair{"state", false}}) {

@@ -23,11 +23,18 @@ struct ModelSelection {
     core::Vector parameters;  ///< defaults with --set applied, internal units
     std::vector<std::string> assigned;  ///< names given a value on the command line
     std::vector<std::string> texts;     ///< the --set/--state texts, for run records
+    std::string description;            ///< the model file's "description"
 
     bool wasAssigned(const std::string& name) const;
 };
 
-/// --model, --formulation, --set (repeatable), --state (repeatable).
+/// Loads a model (core::loadModelWithInfo) and prints its load warnings (unknown keys) on
+/// stderr, each once per process however often the model is loaded.
+std::shared_ptr<const core::DynamicalSystem> loadModelReporting(const std::string& model,
+                                                                const std::string& formulation,
+                                                                std::string* description = nullptr);
+
+/// --model, --formulation, --set (repeatable), --state (repeatable), --allow-outside-paths.
 std::vector<OptionSpec> modelOptionSpecs();
 /// Help lines for --model and --formulation (with examples).
 extern const char* const kModelSelectionHelp;

@@ -9,6 +9,7 @@
 #include "cli/Arguments.h"
 #include "cli/Command.h"
 #include "spinscape/core/Error.h"
+#include "spinscape/core/WorkLimit.h"
 #include "spinscape/core/io/AtomicFile.h"
 #include "spinscape/render/AircraftScene.h"
 #include "spinscape/render/ImageMetrics.h"
@@ -37,7 +38,9 @@ const char* kHelp =
     "                      (aerospace 3-2-1 Euler angles: psi, then theta, then phi)\n"
     "  --view NAME         camera: 'three-quarter' (default; behind-left, above) or 'rear'\n"
     "                      (along the body x axis from behind, horizon level)\n"
-    "  --size WxH          image size in pixels (default 800x600; 1..16384 each)\n"
+    "  --size WxH          image size in pixels (default 800x600; 1..16384 each, at most\n"
+    "                      4096 x 4096 pixels in all without --allow-large)\n"
+    "  --allow-large       allow images above 4096 x 4096 pixels\n"
     "  --output FILE       PNG file to write (required; its folder must exist)\n"
     "  --no-axes           leave out the body axes\n"
     "  --no-ground         leave out the ground grid\n"
@@ -82,7 +85,8 @@ int compareWithReference(const render::Image& image, const render::Image& refere
 int runRender(const std::vector<std::string>& args) {
     const Arguments a(args,
                       {{"scene"}, {"phi"}, {"theta"}, {"psi"}, {"view"}, {"size"}, {"output"},
-                       {"no-axes", false}, {"no-ground", false}, {"reference"}, {"tolerance"}},
+                       {"no-axes", false}, {"no-ground", false}, {"reference"}, {"tolerance"},
+                       kAllowLargeSpec},
                       "render");
     if (!a.positionals().empty())
         throw InputError("unexpected argument '" + a.positionals()[0] + "' (see --help)");
@@ -96,6 +100,8 @@ int runRender(const std::vector<std::string>& args) {
     options.show_ground = !a.has("no-ground");
     const render::ViewPreset view = render::parseViewPreset(a.value("view").value_or("three-quarter"));
     const auto [width, height] = parseSize(a.value("size").value_or("800x600"), "--size");
+    core::checkWork(static_cast<double>(width) * height, core::kImagePixels,
+                    "--size " + a.value("size").value_or("800x600"), a.has("allow-large"));
     const std::string output = a.required("output");
     core::checkWritable(output);  // before rendering, so a bad path fails fast and leaves nothing
     if (a.has("tolerance") && !a.has("reference")) throw InputError("--tolerance needs --reference");

@@ -7,6 +7,7 @@
 #include "cli/Command.h"
 #include "cli/SessionExecutor.h"
 #include "spinscape/core/Error.h"
+#include "spinscape/core/io/NumberText.h"
 #include "spinscape/core/session/Session.h"
 
 namespace spinscape::app {
@@ -42,6 +43,12 @@ int runSession(const std::vector<std::string>& args) {
         throw core::InputError("give one SESSION file or --example (see --help)");
     }
     const core::Session session = core::loadSession(session_path);
+    if (auto only = a.value("only"); only && !session.findRun(*only)) {
+        std::string ids;
+        for (const auto& r : session.runs) ids += (ids.empty() ? "" : ", ") + r.id;
+        throw core::InputError("--only: no run with id '" + core::excerpt(*only, 40) + "' in " +
+                               session_path.string() + " (runs: " + ids + ")");
+    }
     for (const auto& w : session.warnings) std::cerr << "warning: " << w << "\n";
     const fs::path output_dir =
         a.value("output-dir").value_or((fs::path("out") / session_path.stem()).string());

@@ -1,6 +1,7 @@
 // spinscape simulate: a time history from a trim, a state file or a branch point, with a
 // schedule/scenario file, written as CSV (name[unit] headers) and a JSON events report.
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,9 @@
 #include "cli/ModelOptions.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/io/AtomicFile.h"
+#include "spinscape/core/io/InputFile.h"
+#include "spinscape/core/io/NumberText.h"
+#include "spinscape/core/models/AircraftFormulations.h"
 #include "spinscape/core/models/ModelRegistry.h"
 #include "spinscape/core/models/StateConversion.h"
 #include "spinscape/core/simulation/JsonCursor.h"
@@ -31,14 +35,20 @@ history (CSV, `t[s]` then `name[unit]` columns in display units: states, alpha, 
 rates, load factors, flight-path angle, heading, altitude, ranges, turns, energies, controls)
 and an events report (JSON: departure, heading change, thresholds, table edge, ground
 contact, end reason). See docs/simulation.md for the scenario/schedule file format.
+Exit status: 0 when the run reached its end (time limit or a stopping event), 1 when it
+failed (non-finite state, DP54 step underflow, step limit: the reason on stderr), 2 for bad
+input.
 
 Model:
 %MODEL%
 Initial condition:
-  --init KIND            trim (default for aircraft), equilibrium, default, state, branch
-  --condition C          trim condition: level (default), climb, turn (see spinscape trim)
+  --init KIND            trim (default for aircraft models such as f111a), equilibrium,
+                         default (the model's default state; the default for other models),
+                         state, branch
+  --condition C          trim condition: level (default), climb, turn (see spinscape trim);
+                         only with --init trim
   --gamma DEG, --bank DEG
-                         climb angle, turn bank for the trim
+                         climb angle, turn bank for the trim (only with --init trim)
   --state-file FILE      --init state: JSON {"name": value} (display units) or a CSV with
                          name[unit] headers (its last row, e.g. the end of a history)
   --branch FILE --point N
@@ -53,6 +63,8 @@ Run:
   --output-interval S    history sampling [s] (default the rk4 step, or 0.01 for dp54)
   --departure            enable Warley's beta-derivative departure test (after 5 s)
   --stop-on-departure    end the run at the first departure event
+  --allow-large          lift the work limits (1e7 RK4 steps, 1e6 history rows per run;
+                         docs/simulation.md "Limits")
 Output:
   --output FILE          CSV history (written atomically)
   --events FILE          JSON events report (written atomically)
@@ -78,8 +90,7 @@ std::vector<std::pair<std::string, double>> readNamedValues(const std::string& f
         }
         return out;
     }
-    std::ifstream in(file);
-    if (!in) throw InputError(file + ": cannot open file");
+    std::istringstream in(core::readInputFile(file, "the state file"));
     std::string header, line, last;
     std::getline(in, header);
     int n = 0;
@@ -93,9 +104,11 @@ std::vector<std::pair<std::string, double>> readNamedValues(const std::string& f
     std::string h, v;
     while (std::getline(hs, h, ',') && std::getline(ls, v, ',')) {
         const std::string name = h.substr(0, h.find('['));
-        char* end = nullptr;
-        const double value = std::strtod(v.c_str(), &end);
-        if (end != v.c_str() && std::isfinite(value)) out.emplace_back(name, value);
+        // Text columns (stability "S", labels) are skipped; a number cut short is an error.
+        const bool numeric_start = !v.empty() && (std::isdigit(static_cast<unsigned char>(v[0])) ||
+                                                  v[0] == '-' || v[0] == '+' || v[0] == '.');
+        if (auto value = core::parseNumberText(v)) out.emplace_back(name, *value);
+        else if (numeric_start) throw InputError(file + ": column '" + h + "': '" + core::excerpt(v) + "' is not a number");
     }
     return out;
 }
@@ -153,8 +166,18 @@ Start trimStart(const Arguments& a, std::vector<std::string> args) {
     return s;
 }
 
+/// Aircraft models (f111a, f16, aircraft files) start from a trim unless --init says
+/// otherwise, as the help says; the others from their default state.
+std::string defaultInit(const Arguments& a) {
+    const auto f = core::modelFormulations(a.required("model"));
+    return !f.empty() && f == core::aircraftFormulations() ? "trim" : "default";
+}
+
 Start makeStart(const Arguments& a, const std::vector<std::string>& args) {
-    const std::string init = a.value("init").value_or("default");
+    const std::string init = a.has("init") ? *a.value("init") : defaultInit(a);
+    for (const char* o : {"condition", "gamma", "bank"})
+        if (a.has(o) && init != "trim")
+            throw InputError(std::string("--") + o + ": only used with --init trim (the start here is --init " + init + ")");
     if (init == "trim") return trimStart(a, args);
     const ModelSelection m = selectModel(a);
     Start s{m.system, m.model, m.formulation, m.state, m.parameters, {{"init", init}, {"settings", m.texts}}};
@@ -230,6 +253,7 @@ std::vector<OptionSpec> simulateSpecs() {
                           "scenario", "duration", "integrator", "dt", "rtol", "atol",
                           "output-interval", "output", "events"})
         specs.push_back({o});
+    specs.push_back(kAllowLargeSpec);
     specs.push_back({"perturb", true, true});
     specs.push_back({"departure", false});
     specs.push_back({"stop-on-departure", false});
@@ -254,6 +278,14 @@ core::SimulationOptions runOptions(const Arguments& a, const core::ScenarioFile*
         for (auto& t : o.events.thresholds) t.stop = t.stop || t.type == "departure";
     }
     if (sc) o.spin = core::buildSpinReference(*sc, system);
+    o.allow_large = a.has("allow-large");
+    // Name each input where it came from: the option, or the scenario file's key.
+    auto from = [&](const char* option, const char* key, bool in_scenario) {
+        return a.has(option) || !in_scenario ? std::string("--") + option : sc->file + ": /" + key;
+    };
+    core::checkSimulationWork(o, from("duration", "duration", sc && sc->duration),
+                              from("dt", "integrator/dt", sc && sc->integrator),
+                              from("output-interval", "output_interval", sc && sc->output_interval));
     o.validate();
     return o;
 }
@@ -279,6 +311,7 @@ int runSimulate(const std::vector<std::string>& raw) {
     }
     const std::vector<std::string> args = withScenarioDefaults(raw, scenario ? &*scenario : nullptr);
     const Arguments a(args, simulateSpecs(), "simulate");
+    rejectPositionals(a);
     for (const char* o : {"output", "events"})
         if (auto f = a.value(o)) core::checkWritable(*f);
     Start s = makeStart(a, args);
@@ -305,7 +338,11 @@ int runSimulate(const std::vector<std::string>& raw) {
                        {"parameters", namedValues(s.system->parameters(), s.p)}};
     if (auto f = a.value("output")) core::writeHistoryCsv(*f, result);
     if (auto f = a.value("events")) core::writeEventsJson(*f, result, run);
-    return result.end_reason == core::EndReason::NonFinite ? 1 : 0;
+    const bool failed = result.end_reason == core::EndReason::NonFinite ||
+                        result.end_reason == core::EndReason::StepUnderflow ||
+                        result.end_reason == core::EndReason::StepLimit;
+    if (failed) std::cerr << "spinscape simulate: run failed: " << result.end_message << "\n";
+    return failed ? 1 : 0;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "cli/Command.h"
 #include "cli/ModelOptions.h"
 #include "spinscape/core/Error.h"
+#include "spinscape/core/WorkLimit.h"
 #include "spinscape/core/io/AtomicFile.h"
 #include "spinscape/core/trim/TrimConditions.h"
 
@@ -52,6 +53,7 @@ int runTrim(const std::vector<std::string>& args) {
     for (const char* o : {"condition", "gamma", "bank", "load-factor", "roll-rate", "output", "multistart", "seed"})
         specs.push_back({o});
     specs.push_back({"free", true, true});
+    specs.push_back(kAllowLargeSpec);
     const Arguments a(args, specs, "trim");
     rejectPositionals(a);
     if (auto out = a.value("output")) core::checkWritable(*out);
@@ -65,9 +67,8 @@ int runTrim(const std::vector<std::string>& args) {
             throw InputError("--multistart searches general equilibria: use --condition equilibrium");
         core::MultiStartOptions o;
         o.starts = a.integer("multistart", 64);
-        const int seed = a.integer("seed", 1);
-        if (o.starts < 1) throw InputError("--multistart: needs at least 1 start");
-        if (seed < 0) throw InputError("--seed: '" + *a.value("seed") + "' must be >= 0");
+        const int seed = a.integer("seed", 1);  // >= 0: checked when parsed
+        core::checkWork(o.starts, core::kMultiStarts, "--multistart", a.has("allow-large"));
         o.seed = static_cast<unsigned>(seed);
         const auto found = core::multiStartEquilibria(*m.system, m.parameters, o);
         j["equilibria"] = nlohmann::json::array();
@@ -119,6 +120,7 @@ const RegisterCommand kRegister(
          "  --multistart N         equilibrium: search from N random starts (whole number >= 1), merging\n"
          "                         duplicates and mirror images, e.g. --multistart 64\n"
          "  --seed S               random seed of --multistart (whole number >= 0, default 1)\n"
+         "  --allow-large          allow --multistart above 100000 starts\n"
          "  --output FILE          write the JSON to FILE (atomically) instead of stdout; an\n"
          "                         unwritable FILE fails first (exit 2) and leaves no file\n\n"
          "Examples:\n"

@@ -132,6 +132,7 @@ void parsePropulsion(const json& root, const JsonReader& r, const UnitSystem& u,
         c.left_engine_fraction = r.optionalNumber(*p, path, "left_engine_fraction").value_or(0.5);
         if (c.left_engine_fraction < 0.0 || c.left_engine_fraction > 1.0) r.fail(path + "/left_engine_fraction", "must be in [0, 1]");
         c.max_deflection_rad = r.optionalNumber(*p, path, "max_deflection").value_or(c.max_deflection_rad / u.angle_rad) * u.angle_rad;
+        if (!(c.max_deflection_rad >= 0.0)) r.fail(path + "/max_deflection", "must be >= 0 (a nozzle deflection limit)");
         c.tip_arm_m = r.optionalNumber(*p, path, "tip_thruster_arm").value_or(0.0) * u.length_m;
         if (auto m = r.optionalNumber(*p, path, "max_tip_thrust")) c.max_tip_thrust_N = *m * u.force_N;
         if (const json* au = r.optionalMember(*p, "authority")) {

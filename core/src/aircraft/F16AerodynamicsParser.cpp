@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "spinscape/core/Error.h"
+#include "spinscape/core/io/InputFile.h"
+#include "spinscape/core/io/NumberText.h"
 #include "spinscape/core/Variable.h"
 #include "spinscape/core/aircraft/AircraftLoader.h"
 #include "spinscape/core/aircraft/F16Aerodynamics.h"
@@ -21,18 +23,12 @@ struct Grid {
     std::vector<double> rows, cols, values;  // values row-major
 };
 
-double parseCell(const std::string& cell, const std::string& where) {
-    size_t used = 0;
-    double v = 0.0;
-    try {
-        v = std::stod(cell, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    while (used < cell.size() && std::isspace(static_cast<unsigned char>(cell[used]))) ++used;
-    if (cell.empty() || used != cell.size() || !std::isfinite(v))
-        throw InputError(where + ": '" + cell + "' is not a finite number");
-    return v;
+double parseCell(std::string cell, const std::string& where) {
+    while (!cell.empty() && std::isspace(static_cast<unsigned char>(cell.front()))) cell.erase(0, 1);
+    while (!cell.empty() && std::isspace(static_cast<unsigned char>(cell.back()))) cell.pop_back();
+    const auto v = parseNumberText(cell);  // the one grammar: "0." cut short is refused
+    if (!v) throw InputError(where + ": '" + excerpt(cell) + "' is not a finite number");
+    return *v;
 }
 
 std::vector<std::string> splitCsv(const std::string& line) {
@@ -47,8 +43,7 @@ std::vector<std::string> splitCsv(const std::string& line) {
 }
 
 Grid readGrid(const std::filesystem::path& path, bool numeric_columns) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path.string() + ": cannot open the table file");
+    std::istringstream in(readInputFile(path, "the table file"));
     Grid g;
     std::string line;
     int n = 0;
@@ -160,7 +155,10 @@ void registerF16Aerodynamics() {
                 const std::string tp = path + "/tables";
                 r.checkKeys(*t, tp, {"CX0", "CM0", "CZ0", "CL0", "CN0", "DLDA", "DLDR", "DNDA", "DNDR", "damping"});
                 auto set = [&](const char* key, std::string& file) {
-                    if (r.optionalMember(*t, key)) file = r.string(*t, tp, key);
+                    if (!r.optionalMember(*t, key)) return;
+                    file = r.string(*t, tp, key);
+                    // Checked here so a path leaving the model's folder names its key.
+                    modelRelativePath(c.base_dir, file, r.file() + ": " + tp + "/" + key);
                 };
                 set("CX0", files.cx0), set("CM0", files.cm0), set("CZ0", files.cz0), set("CL0", files.cl0);
                 set("CN0", files.cn0), set("DLDA", files.dlda), set("DLDR", files.dldr), set("DNDA", files.dnda);

@@ -7,6 +7,7 @@
 
 #include "spinscape/core/Error.h"
 #include "spinscape/core/Variable.h"
+#include "spinscape/core/io/JsonInput.h"
 
 namespace spinscape::core {
 
@@ -95,22 +96,8 @@ std::pair<double, double> JsonReader::range(const json& parent, const std::strin
 }
 
 json readJsonFile(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path.string() + ": cannot open the model file (missing or unreadable)");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
-    try {
-        return json::parse(text);
-    } catch (const json::parse_error& e) {
-        // Turn the byte offset into a line and column a person can find.
-        const size_t at = std::min(e.byte == 0 ? size_t{0} : e.byte - 1, text.size());
-        const size_t line = 1 + static_cast<size_t>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-        const size_t last_nl = text.rfind('\n', at == 0 ? 0 : at - 1);
-        const size_t column = last_nl == std::string::npos ? at + 1 : at - last_nl;
-        throw InputError(path.string() + ": line " + std::to_string(line) + ", column " +
-                         std::to_string(column) + ": JSON syntax error: " + e.what());
-    }
+    // Regular files within the size limit, duplicate keys refused (core/io/JsonInput.h).
+    return readJsonInput(path, "the model file");
 }
 
 std::optional<double> angleUnitToRad(const std::string& unit) {

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "spinscape/core/Error.h"
+#include "spinscape/core/io/InputFile.h"
 #include "spinscape/core/aircraft/AircraftLoader.h"
 #include "spinscape/core/aircraft/TableAerodynamicModel.h"
 #include "spinscape/core/aircraft/TableCsv.h"
@@ -96,7 +97,7 @@ std::map<std::string, LoadedTable> loadTables(const json& aero, const Aerodynami
         }
         const Interpolation interp = c.options.interpolation.value_or(interpolationAt(spec, path, r, base));
         const bool uniform = r.boolean(spec, path, "uniform_axes", uniform_all);
-        const std::filesystem::path csv_path = c.base_dir / file;
+        const std::filesystem::path csv_path = modelRelativePath(c.base_dir, file, r.file() + ": " + path + "/file");
         const std::string context = " (table " + it.key() + " of " + r.file() + ": " + path + ")";
         try {
             const TableCsv csv = readTableCsv(csv_path, static_cast<int>(axes->size()));

@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "spinscape/core/Error.h"
+#include "spinscape/core/io/InputFile.h"
+#include "spinscape/core/io/NumberText.h"
 
 namespace spinscape::core {
 
@@ -41,15 +43,19 @@ public:
     double number(const Line& l, size_t k) const {
         const std::string& cell = l.cells[k];
         if (cell.empty()) fail(l.number, "cell " + std::to_string(k + 1) + " is empty");
-        char* end = nullptr;
-        const double v = std::strtod(cell.c_str(), &end);
-        if (end == cell.c_str() || *end != '\0') fail(l.number, "'" + cell + "' is not a number");
-        if (!std::isfinite(v)) fail(l.number, "'" + cell + "' is not a finite number (NaN or infinity)");
-        return v;
+        // The one number grammar: a cell cut short ("0.") or in hex is not a number.
+        const auto v = parseNumberText(cell);
+        if (!v) {
+            const bool special = cell.find("nan") != std::string::npos || cell.find("inf") != std::string::npos;
+            // Built with append(): GCC 12 -O3 warns falsely (-Wrestrict) on "'" + string.
+            std::string m(1, '\'');
+            m.append(excerpt(cell)).append("' is not a ").append(special ? "finite number (NaN or infinity)" : "number");
+            fail(l.number, m);
+        }
+        return *v;
     }
     std::vector<Line> read() const {
-        std::ifstream in(path_);
-        if (!in) throw InputError(path_.string() + ": cannot open the table file (missing or unreadable)");
+        std::istringstream in(readInputFile(path_, "the table file"));
         std::vector<Line> lines;
         std::string text;
         for (int n = 1; std::getline(in, text); ++n) {

@@ -105,57 +105,6 @@ std::pair<Vector, Vector> sampleEquationPoint(const EquationSpec& spec, std::mt1
     return {x, p};
 }
 
-void resolveConstantExpressions(std::vector<NamedExpression> pending,
-                                std::vector<std::pair<std::string, double>>& constants,
-                                const std::string& source) {
-    // nlohmann::json objects are sorted by key, so dependence order is found by passes.
-    while (!pending.empty()) {
-        bool progress = false;
-        for (auto it = pending.begin(); it != pending.end();) {
-            const std::string where = source + ": " + it->path;
-            if (findAssignment(it->expr) != std::string::npos)
-                throw InputError(where + ": assignment '=' is not allowed");
-            mu::Parser parser;
-            parser.DefineConst("pi", kPi);
-            for (const auto& [name, value] : constants) parser.DefineConst(name, value);
-            double value = 0.0;
-            try {
-                parser.SetExpr(it->expr);
-                value = parser.Eval();
-            } catch (const mu::ParserError& err) {
-                const bool waits = err.GetCode() == mu::ecUNASSIGNABLE_TOKEN &&
-                                   std::any_of(pending.begin(), pending.end(), [&](const auto& e) {
-                                       return e.name == err.GetToken();
-                                   });
-                if (waits) {
-                    ++it;
-                    continue;
-                }
-                throw InputError(where + ": " +
-                                 (err.GetCode() == mu::ecUNASSIGNABLE_TOKEN
-                                      ? "unknown symbol '" + err.GetToken() +
-                                            "' in constant expression '" + it->expr +
-                                            "' (constants may use numbers, pi and other constants)"
-                                      : "syntax error in '" + it->expr + "': " + err.GetMsg()));
-            }
-            if (!std::isfinite(value)) {
-                throw InputError(where + ": constant '" + it->name + "' = '" + it->expr +
-                                 "' evaluates to " + formatNumber(value) +
-                                 " (constants must be finite)");
-            }
-            constants.emplace_back(it->name, value);
-            it = pending.erase(it);
-            progress = true;
-        }
-        if (!progress) {
-            std::string names;
-            for (const auto& e : pending) names += (names.empty() ? "" : ", ") + e.name;
-            throw InputError(source + ": " + pending.front().path +
-                             ": constants depend on each other in a cycle (" + names + ")");
-        }
-    }
-}
-
 void EquationEvaluator::checkDenominators(const EquationSpec& spec, std::mt19937_64& rng) {
     const std::size_t d = spec.definitions.size();
     std::vector<std::pair<const NamedExpression*, std::size_t>>

@@ -5,37 +5,13 @@
 #include <cmath>
 
 #include "spinscape/core/Error.h"
+#include "spinscape/core/io/JsonInput.h"
 #include "spinscape/core/equations/EquationSpec.h"
 
 namespace spinscape::core {
 
 nlohmann::json parseJsonDocument(std::string_view text, const std::string& source) {
-    try {
-        return nlohmann::json::parse(text.begin(), text.end());
-    } catch (const nlohmann::json::parse_error& e) {
-        // e.byte is the 1-based offset of the offending byte (text.size() + 1 at end of input).
-        const std::size_t offset = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-        std::size_t line = 1, column = 1;
-        for (std::size_t i = 0; i < offset; ++i) {
-            if (text[i] == '\n') {
-                ++line;
-                column = 1;
-            } else {
-                ++column;
-            }
-        }
-        std::string what = e.what();
-        // Drop nlohmann's "[json.exception.parse_error.101] parse error at line 1, column 2: ".
-        if (auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
-        throw InputError(source + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                         ": malformed JSON: " + what);
-    } catch (const nlohmann::json::exception& e) {
-        // e.g. out_of_range.406 "number overflow parsing '1e400'": no position is reported.
-        std::string what = e.what();
-        if (auto bracket = what.find("] "); bracket != std::string::npos)
-            what = what.substr(bracket + 2);
-        throw InputError(source + ": malformed JSON: " + what);
-    }
+    return parseJsonText(text, source);  // one JSON reading for every file (core/io/JsonInput.h)
 }
 
 void JsonFieldReader::fail(const std::string& path, const std::string& problem) const {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "spinscape/core/Error.h"
+#include "spinscape/core/io/InputFile.h"
 #include "spinscape/core/equations/EquationEvaluator.h"
 #include "spinscape/core/equations/EquationJson.h"
 
@@ -152,11 +153,7 @@ std::unique_ptr<EquationModel> parseEquationModel(const nlohmann::json& document
 
 std::unique_ptr<EquationModel> loadEquationModel(const std::filesystem::path& json) {
     const std::string source = json.string();
-    std::ifstream in(json, std::ios::binary);
-    if (!in) throw InputError(source + ": cannot open equation model file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseEquationModel(parseJsonDocument(text.str(), source), source);
+    return parseEquationModel(parseJsonDocument(readInputFile(json, "equation model file"), source), source);
 }
 
 }  // namespace spinscape::core

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "spinscape/core/Error.h"
+#include "spinscape/core/io/InputFile.h"
+#include "spinscape/core/io/NumberText.h"
 
 namespace spinscape::core {
 
@@ -55,13 +57,15 @@ std::vector<double> CsvTable::numbers(std::size_t column) const {
             values.push_back(std::numeric_limits<double>::quiet_NaN());
             continue;
         }
-        errno = 0;
-        char* end = nullptr;
-        const double v = std::strtod(cell.c_str(), &end);
-        if (end != cell.c_str() + cell.size() || errno == ERANGE)
+        // The one number grammar (no "0." cut short); nan/inf as the result writers spell them.
+        std::optional<double> v = parseNumberText(cell);
+        if (!v && (cell == "nan" || cell == "-nan")) v = std::numeric_limits<double>::quiet_NaN();
+        if (!v && (cell == "inf" || cell == "-inf"))
+            v = (cell[0] == '-' ? -1.0 : 1.0) * std::numeric_limits<double>::infinity();
+        if (!v)
             throw InputError(source + ":" + std::to_string(r + 2) + ": column '" + header[column] +
-                             "': '" + cell + "' is not a number");
-        values.push_back(v);
+                             "': '" + excerpt(cell) + "' is not a number");
+        values.push_back(*v);
     }
     return values;
 }
@@ -92,11 +96,7 @@ CsvTable parseCsv(const std::string& text, const std::string& source) {
 }
 
 CsvTable readCsv(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path.string() + ": cannot open CSV file");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return parseCsv(buffer.str(), path.string());
+    return parseCsv(readInputFile(path, "CSV file"), path.string());
 }
 
 }  // namespace spinscape::core

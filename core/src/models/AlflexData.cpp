@@ -101,6 +101,11 @@ void parseDerivatives(const JsonReader& r, const json& root, AlflexData& d) {
         (void)value;
         d.*(slot->member) = quantity(r, der, "/derivatives", slot->name, slot->kind);
     }
+    // Every derivative is required: a missing one would silently be zero.
+    for (const auto& s : derivativeSlots())
+        if (!der.contains(s.name))
+            r.fail("/derivatives", std::string("missing derivative '") + s.name +
+                                       "' (give {\"value\": 0, \"unit\": ...} for none)");
 }
 
 void parseRanges(const JsonReader& r, const json& root, AlflexData& d) {

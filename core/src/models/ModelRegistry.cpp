@@ -113,27 +113,43 @@ void registerLinearDerivativeAerodynamics() {
     });
 }
 
-std::unique_ptr<DynamicalSystem> loadModel(const std::string& name_or_path, const std::string& formulation) {
+LoadedModel loadModelWithInfo(const std::string& name_or_path, const std::string& formulation) {
     registerLinearDerivativeAerodynamics();
     registerF16Aerodynamics();
     const fs::path file = resolve(name_or_path);
     const std::string label = file.filename().string();
     const json root = readJsonFile(file);
+    LoadedModel m;
+    if (root.is_object() && root.contains("description") && root["description"].is_string())
+        m.description = root["description"].get<std::string>();
     switch (kindOf(root, label)) {
         case Kind::Alflex: {
             const AlflexData d = parseAlflexData(root, label);
-            return makeAlflexSystem(d, alflexFormulation(formulation, label) == "alflex7" ? 7 : 5);
+            m.warnings = d.warnings;
+            m.system = makeAlflexSystem(d, alflexFormulation(formulation, label) == "alflex7" ? 7 : 5);
+            break;
         }
-        case Kind::Equations:
+        case Kind::Equations: {
             if (!formulation.empty())
                 throw InputError(label + ": an equation model has no formulations (got '" + formulation + "')");
-            return loadEquationModel(file);
+            auto model = loadEquationModel(file);
+            m.warnings = model->warnings();
+            m.system = std::move(model);
+            break;
+        }
         case Kind::Aircraft:
         default: {
             auto data = std::make_shared<AircraftData>(loadAircraftData(file));
-            return makeAircraftSystem(std::move(data), formulation);
+            m.warnings = data->warnings;
+            m.system = makeAircraftSystem(std::move(data), formulation);
+            break;
         }
     }
+    return m;
+}
+
+std::unique_ptr<DynamicalSystem> loadModel(const std::string& name_or_path, const std::string& formulation) {
+    return loadModelWithInfo(name_or_path, formulation).system;
 }
 
 std::vector<std::string> modelFormulations(const std::string& name_or_path) {

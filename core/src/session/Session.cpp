@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "spinscape/core/Error.h"
+#include "spinscape/core/io/JsonInput.h"
 #include "spinscape/core/io/AtomicFile.h"
 #include "spinscape/core/io/ResourceDir.h"
 
@@ -100,18 +101,8 @@ Session parseSession(const json& root, const std::string& source) {
 }
 
 Session loadSession(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path.string() + ": cannot open session file");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
-    json root;
-    try {
-        root = json::parse(text);
-    } catch (const json::parse_error& e) {
-        throw InputError(path.string() + ":" + lineColumnOf(text, e.byte) + ": malformed JSON (" +
-                         e.what() + ")");
-    }
+    // Regular files within the size limit; syntax errors and duplicate keys with positions.
+    const json root = readJsonInput(path, "session file");
     return parseSession(root, path.string());
 }
 

@@ -4,9 +4,11 @@
 #include <chrono>
 #include <exception>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 #include "spinscape/core/Error.h"
+#include "spinscape/core/WorkLimit.h"
 #include "spinscape/core/simulation/ScenarioFile.h"
 
 namespace spinscape::core {
@@ -47,6 +49,15 @@ void BasinJob::validate(const DynamicalSystem& system) const {
         jEnd() > y_axis.count || j_begin >= jEnd())
         throw InputError("basin: chunk index range outside the grid");
     integrator.validate("basin integrator");
+    const double cells = static_cast<double>(iEnd() - i_begin) * (jEnd() - j_begin);
+    const std::string grid = "basin grid x " + std::to_string(iEnd() - i_begin) + " by y " +
+                             std::to_string(jEnd() - j_begin);
+    checkWork(cells, kBasinCells, grid, allow_large);
+    if (integrator.kind == IntegratorKind::RungeKutta4) {
+        std::ostringstream o;
+        o << grid << ", duration " << duration << " s / dt " << integrator.dt << " s";
+        checkWork(cells * duration / integrator.dt, kBasinSteps, o.str(), allow_large);
+    }
 }
 
 std::vector<BasinJob> BasinJob::split(int nx, int ny) const {
@@ -72,11 +83,20 @@ size_t BasinResult::computedCount() const {
 }
 
 void BasinResult::merge(const BasinResult& chunk) {
-    if (chunk.job.x_axis.count != job.x_axis.count || chunk.job.y_axis.count != job.y_axis.count ||
-        chunk.labels != labels || chunk.cells.size() != cells.size())
+    auto same = [](const BasinAxis& a, const BasinAxis& b) {
+        return a.name == b.name && a.lo == b.lo && a.hi == b.hi && a.count == b.count;
+    };
+    if (!same(chunk.job.x_axis, job.x_axis) || !same(chunk.job.y_axis, job.y_axis) ||
+        chunk.job.model != job.model || chunk.labels != labels || chunk.cells.size() != cells.size())
         throw InputError("basin merge: the chunk belongs to a different grid");
-    for (size_t k = 0; k < cells.size(); ++k)
-        if (chunk.cells[k].label >= 0) cells[k] = chunk.cells[k];
+    const int nx = job.x_axis.count;
+    for (size_t k = 0; k < cells.size(); ++k) {
+        if (chunk.cells[k].label < 0) continue;
+        if (cells[k].label >= 0)
+            throw InputError("basin merge: cell (" + std::to_string(k % nx) + ", " +
+                             std::to_string(k / nx) + ") is in two chunks (a chunk merged twice?)");
+        cells[k] = chunk.cells[k];
+    }
     cancelled = cancelled || chunk.cancelled;
     seconds += chunk.seconds;
 }
@@ -101,6 +121,7 @@ BasinResult runBasin(const DynamicalSystem& system, const BasinJob& job, int thr
     sim.duration = job.duration;
     sim.integrator = job.integrator;
     sim.output_interval = job.output_interval;
+    sim.allow_large = job.allow_large;
     sim.events.heading_change = 0.0;
     sim.events.ground_contact = false;
     sim.events.outside_table = false;

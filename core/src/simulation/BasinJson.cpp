@@ -1,8 +1,10 @@
 // Serialisation of basin jobs and results (display units, named states and parameters), so a
 // chunk is a self-contained file that any machine with the model can run.
+#include <cmath>
 #include <ostream>
 
 #include "spinscape/core/Error.h"
+#include "spinscape/core/WorkLimit.h"
 #include "spinscape/core/io/AtomicFile.h"
 #include "spinscape/core/simulation/Basin.h"
 #include "spinscape/core/simulation/JsonCursor.h"
@@ -28,13 +30,20 @@ Vector unnamed(const JsonCursor& c, const std::vector<Variable>& vars, const Vec
 nlohmann::json axisJson(const BasinAxis& a) {
     return {{"name", a.name}, {"lo", a.lo}, {"hi", a.hi}, {"count", a.count}};
 }
+// A whole number in [lo, hi], checked before the cast (a double beyond int is undefined).
+int wholeIn(const JsonCursor& c, double lo, double hi) {
+    const double v = c.number();
+    if (v != std::floor(v) || v < lo || v > hi)
+        c.fail("must be a whole number in [" + formatCount(lo) + ", " + formatCount(hi) + "]");
+    return static_cast<int>(v);
+}
 BasinAxis axisFrom(const JsonCursor& c) {
     c.allowOnly({"name", "lo", "hi", "count"});
     BasinAxis a;
     a.name = c.child("name").string();
     a.lo = c.child("lo").number();
     a.hi = c.child("hi").number();
-    a.count = static_cast<int>(c.child("count").number());
+    a.count = wholeIn(c.child("count"), 1, 100000);
     return a;
 }
 }  // namespace
@@ -74,7 +83,7 @@ nlohmann::json toJson(const BasinJob& job, const DynamicalSystem& system) {
 }
 
 BasinJob basinJobFromJson(const nlohmann::json& j, const std::string& file,
-                          const DynamicalSystem& system) {
+                          const DynamicalSystem& system, bool allow_large) {
     JsonCursor root(j, file);
     root.allowOnly({"format", "version", "model", "formulation", "state", "parameters", "x_axis",
                     "y_axis", "duration", "integrator", "output_interval", "classifier",
@@ -128,11 +137,15 @@ BasinJob basinJobFromJson(const nlohmann::json& j, const std::string& file,
     if (root.has("chunk")) {
         JsonCursor c = root.child("chunk");
         c.allowOnly({"i_begin", "i_end", "j_begin", "j_end"});
-        job.i_begin = static_cast<int>(c.number("i_begin", 0));
-        job.i_end = static_cast<int>(c.number("i_end", -1));
-        job.j_begin = static_cast<int>(c.number("j_begin", 0));
-        job.j_end = static_cast<int>(c.number("j_end", -1));
+        auto index = [&](const char* key, int fallback) {
+            return c.has(key) ? wholeIn(c.child(key), -1, 100000) : fallback;
+        };
+        job.i_begin = index("i_begin", 0);
+        job.i_end = index("i_end", -1);
+        job.j_begin = index("j_begin", 0);
+        job.j_end = index("j_end", -1);
     }
+    job.allow_large = allow_large;
     try {
         job.validate(system);
     } catch (const InputError& e) {
@@ -153,6 +166,43 @@ nlohmann::json toJson(const BasinResult& result, const DynamicalSystem& system) 
             {"cells", cells},
             {"cancelled", result.cancelled},
             {"seconds", result.seconds}};
+}
+
+BasinResult basinResultFromJson(const nlohmann::json& j, const std::string& file,
+                                const DynamicalSystem& system, bool allow_large) {
+    const JsonCursor root(j, file);
+    root.allowOnly({"format", "version", "job", "labels", "grid", "cells", "cancelled", "seconds"});
+    if (root.string("format", "") != "spinscape-basin-result")
+        root.fail("expected \"format\": \"spinscape-basin-result\" (a file written by basin --json)");
+    BasinResult r;
+    r.job = basinJobFromJson(root.child("job").value(), file, system, allow_large);
+    const std::vector<std::string> expected = r.job.labels();
+    const JsonCursor labels = root.child("labels");
+    if (labels.size() != expected.size())
+        labels.fail(std::to_string(labels.size()) + " labels, the job has " +
+                    std::to_string(expected.size()));
+    for (size_t k = 0; k < expected.size(); ++k)
+        if (labels.at(k).string() != expected[k])
+            labels.at(k).fail("'" + labels.at(k).string() + "' where the job has '" + expected[k] + "'");
+    r.labels = expected;
+    const size_t nx = static_cast<size_t>(r.job.x_axis.count), ny = static_cast<size_t>(r.job.y_axis.count);
+    const JsonCursor cells = root.child("cells");
+    if (cells.size() != nx * ny)
+        cells.fail(std::to_string(cells.size()) + " cells, the grid has " + std::to_string(nx) + " x " +
+                   std::to_string(ny) + " = " + std::to_string(nx * ny));
+    r.cells.resize(nx * ny);
+    for (size_t k = 0; k < cells.size(); ++k) {
+        const double v = cells.at(k).number();
+        if (v != std::floor(v) || v < -1 || v >= static_cast<double>(expected.size()))
+            cells.at(k).fail("label index must be -1 (not computed) or 0.." + std::to_string(expected.size() - 1));
+        const int i = static_cast<int>(k % nx), jj = static_cast<int>(k / nx);
+        const bool in_chunk = i >= r.job.i_begin && i < r.job.iEnd() && jj >= r.job.j_begin && jj < r.job.jEnd();
+        if (v >= 0 && !in_chunk) cells.at(k).fail("a computed cell outside the chunk's index range");
+        r.cells[k].label = static_cast<int>(v);
+    }
+    r.cancelled = root.boolean("cancelled", false);
+    r.seconds = root.number("seconds", 0.0);
+    return r;
 }
 
 void writeBasinCsv(const std::string& path, const BasinResult& result,

@@ -32,6 +32,7 @@ void IntegratorOptions::validate(const std::string& where) const {
     positive(atol, "atol");
     positive(min_step, "min_step");
     if (!(max_step > 0.0)) throw InputError(where + ": max_step must be positive");
+    if (max_step < min_step) throw InputError(where + ": max_step is below min_step (no step could be taken)");
     if (initial_step < 0.0 || !std::isfinite(initial_step))
         throw InputError(where + ": initial_step must be >= 0 (0 = automatic)");
 }

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "spinscape/core/Error.h"
+#include "spinscape/core/io/JsonInput.h"
 
 namespace spinscape::core {
 
@@ -86,14 +87,6 @@ void JsonCursor::allowOnly(std::initializer_list<const char*> allowed) const {
     }
 }
 
-nlohmann::json readJsonFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open file");
-    try {
-        return nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(path + ": JSON syntax error: " + e.what());
-    }
-}
+nlohmann::json readJsonFile(const std::string& path) { return readJsonInput(path, "the file"); }
 
 }  // namespace spinscape::core

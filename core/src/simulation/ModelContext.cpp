@@ -1,8 +1,8 @@
 #include "spinscape/core/simulation/ModelContext.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "spinscape/core/io/JsonInput.h"
 #include "spinscape/core/models/AircraftFormulations.h"
 #include "spinscape/core/models/AlflexModel.h"
 #include "spinscape/core/models/ModelRegistry.h"
@@ -13,10 +13,13 @@ std::string alflexFile(const std::string& name_or_path) {
     std::string file = name_or_path;
     for (const auto& info : listModels())
         if (info.name == name_or_path) file = info.file;
-    std::ifstream in(file);
-    if (!in) return "";
-    const auto j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded() || !j.is_object() || j.value("kind", "") != "alflex") return "";
+    nlohmann::json j;
+    try {
+        j = readJsonInput(file, "the model file");  // loaded before, so this only re-reads it
+    } catch (const std::exception&) {
+        return "";
+    }
+    if (!j.is_object() || j.value("kind", "") != "alflex") return "";
     return file;
 }
 }  // namespace

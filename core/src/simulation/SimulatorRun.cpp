@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "spinscape/core/Error.h"
+#include "spinscape/core/WorkLimit.h"
 #include "spinscape/core/simulation/Simulator.h"
 
 namespace spinscape::core {
@@ -194,7 +195,9 @@ SimulationResult Simulator::run(const Vector& x0) {
         res.rows.insert(res.rows.end(), r, r + nc);
     };
     if (options_.record_history) {
-        const size_t expected = static_cast<size_t>(options_.duration / interval) + 2;
+        // Capped: with --allow-large the estimate may not fit in memory, the run may stop early.
+        const size_t expected =
+            static_cast<size_t>(std::min(options_.duration / interval, kHistoryRows.limit)) + 2;
         res.times.reserve(expected);
         res.rows.reserve(expected * nc);
     }
@@ -211,6 +214,13 @@ SimulationResult Simulator::run(const Vector& x0) {
     double stop_time = t_end;
     res.end_reason = EndReason::TimeLimit;
     while (integ->t() < t_end) {
+        if (!options_.allow_large && integ->acceptedSteps() >= static_cast<long>(kSimulationSteps.limit)) {
+            // An adaptive run's steps are not known in advance: bounded while it runs.
+            res.end_reason = EndReason::StepLimit;
+            res.end_message = "stopped after " + formatCount(kSimulationSteps.limit) + " steps at t = " +
+                              describe(integ->t()) + " s (the step limit; --allow-large lifts it)";
+            break;
+        }
         if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) {
             res.end_reason = EndReason::Cancelled;
             res.end_message = "cancelled at t = " + describe(integ->t()) + " s";

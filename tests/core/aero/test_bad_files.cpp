@@ -1,6 +1,8 @@
 // Bad model files: every error class names the file, the JSON path or CSV line, and the problem.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -202,9 +204,41 @@ TEST_F(BadFiles, JsonSyntaxErrorNamesLineAndColumn) {
         ADD_FAILURE();
     } catch (const InputError& e) {
         // The whole path, so that a user with several copies of a model knows which one.
-        const std::string where = (dir_ / "f111a.json").string() + ": line 3, column 16";
+        // One JSON reader for every file kind: PATH:LINE:COLUMN, the form editors jump to.
+        const std::string where = (dir_ / "f111a.json").string() + ":3:16: malformed JSON";
         EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
     }
+}
+
+TEST_F(BadFiles, HostileTablesAndKeys) {
+    // A number cut short by a truncated file ("35,0.") is an error, not 0.
+    const std::string l = line("Cyp.csv", 3);
+    setLine("Cyp.csv", 3, withValue(l, "0."));
+    EXPECT_ERROR_HAS(loadError(), "Cyp.csv: line 3", "'0.' is not a number");
+    setLine("Cyp.csv", 3, withValue(l, "0x10"));
+    EXPECT_ERROR_HAS(loadError(), "Cyp.csv: line 3", "'0x10' is not a number");
+    setLine("Cyp.csv", 3, l);
+    // Table paths leaving the model's folder are refused.
+    doc_["aerodynamics"]["tables"]["Cyp"]["file"] = "../../../../etc/passwd";
+    EXPECT_ERROR_HAS(loadError(), "/aerodynamics/tables/Cyp/file", "outside the model file's folder");
+    // A table that is a FIFO would block forever: refused.
+    doc_["aerodynamics"]["tables"]["Cyp"]["file"] = "Cyp.csv";
+    fs::remove(dir_ / "Cyp.csv");
+    ASSERT_EQ(::mkfifo((dir_ / "Cyp.csv").c_str(), 0600), 0);
+    EXPECT_ERROR_HAS(loadError(), "Cyp.csv", "FIFO");
+    // A duplicate key hid a typo before (nlohmann keeps the last silently).
+    std::ofstream(dir_ / "f111a.json") << R"({"format": "spinscape-model", "format": "x"})";
+    try {
+        loadAircraftData(dir_ / "f111a.json");
+        ADD_FAILURE();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/format: duplicate key 'format'"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(BadFiles, NegativeNozzleDeflectionIsRefused) {
+    doc_["propulsion"]["max_deflection"] = -5.0;
+    EXPECT_ERROR_HAS(loadError(), "/propulsion/max_deflection", "must be >= 0");
 }
 
 TEST_F(BadFiles, HeaderAndValueChecks) {

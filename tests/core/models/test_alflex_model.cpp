@@ -153,6 +153,9 @@ TEST(Alflex, BadFilesNameThePathAndTheProblem) {
     }
     e = mutate([](auto& j) { j["derivatives"]["Cm_q"]["value"] = "x"; });
     EXPECT_NE(e.find("/derivatives/Cm_q/value"), std::string::npos) << e;
+    // A missing derivative is an error, not a silent zero (issue 9 item 11).
+    e = mutate([](auto& j) { j["derivatives"].erase("Cn_r"); });
+    EXPECT_NE(e.find("/derivatives: missing derivative 'Cn_r'"), std::string::npos) << e;
     EXPECT_TRUE(mutate([](auto&) {}).empty());
 }
 

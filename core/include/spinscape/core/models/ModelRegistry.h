@@ -32,6 +32,16 @@ std::vector<ModelInfo> listModels();
 std::unique_ptr<DynamicalSystem> loadModel(const std::string& name_or_path,
                                            const std::string& formulation = "");
 
+/// A model with what its file says beside the equations: the "description" text and the
+/// load warnings (unknown keys, ...), for the command line to print once and the GUI to show.
+struct LoadedModel {
+    std::unique_ptr<DynamicalSystem> system;
+    std::string description;
+    std::vector<std::string> warnings;
+};
+/// loadModel, keeping the description and the warnings.
+LoadedModel loadModelWithInfo(const std::string& name_or_path, const std::string& formulation = "");
+
 /// The formulations a model offers (first = default); empty for equation models.
 std::vector<std::string> modelFormulations(const std::string& name_or_path);
 

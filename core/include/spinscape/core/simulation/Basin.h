@@ -35,6 +35,7 @@ struct BasinJob {
     ClassifierOptions classifier;
     /// The chunk: cells i in [i_begin, i_end) along x, j in [j_begin, j_end) along y.
     int i_begin = 0, i_end = -1, j_begin = 0, j_end = -1;  ///< -1 = to the axis end
+    bool allow_large = false;  ///< lifts kBasinCells/kBasinSteps (not written to job files)
 
     int iEnd() const { return i_end < 0 ? x_axis.count : i_end; }
     int jEnd() const { return j_end < 0 ? y_axis.count : j_end; }
@@ -50,7 +51,7 @@ nlohmann::json toJson(const BasinJob& job, const DynamicalSystem& system);
 /// Reads a job written by toJson (display units resolved against system); errors name
 /// `file` and the JSON path.
 BasinJob basinJobFromJson(const nlohmann::json& j, const std::string& file,
-                          const DynamicalSystem& system);
+                          const DynamicalSystem& system, bool allow_large = false);
 
 struct BasinCell {
     int label = -1;          ///< index into BasinResult::labels, -1 = not computed
@@ -67,7 +68,8 @@ struct BasinResult {
     double seconds = 0.0;             ///< wall time of the computation
 
     const BasinCell& cell(int i, int j) const { return cells[j * job.x_axis.count + i]; }
-    /// Copies the computed cells of a chunk result in; InputError when grids differ.
+    /// Copies the computed cells of a chunk result in; InputError when the grids differ or
+    /// a cell was computed already (the same chunk merged twice, overlapping chunks).
     void merge(const BasinResult& chunk);
     size_t computedCount() const;
 };
@@ -79,6 +81,10 @@ BasinResult runBasin(const DynamicalSystem& system, const BasinJob& job, int thr
                      const std::atomic<bool>* cancel = nullptr);
 
 nlohmann::json toJson(const BasinResult& result, const DynamicalSystem& system);
+/// Reads a result written by toJson: labels must be the job's, cells one per grid node with
+/// -1 or a label index, computed only inside the chunk. Errors name `file` and the path.
+BasinResult basinResultFromJson(const nlohmann::json& j, const std::string& file,
+                                const DynamicalSystem& system, bool allow_large = false);
 /// CSV: one row per cell: i, j, <x axis>[unit], <y axis>[unit], label, label_index, t_end[s],
 /// period[s], distance.
 void writeBasinCsv(const std::string& path, const BasinResult& result,

@@ -26,11 +26,20 @@ struct SimulationOptions {
     std::optional<InertiaProperties> inertia;
     std::optional<SpinReference> spin;
     const std::atomic<bool>* cancel = nullptr;
-    /// Throws InputError for a non-positive duration or interval.
+    /// Lifts the work limits (core/WorkLimit.h): steps and history rows are then unbounded.
+    bool allow_large = false;
+    /// Throws InputError for a non-positive duration or interval, or work above the limits.
     void validate() const;
 };
 
-enum class EndReason { TimeLimit, Event, NonFinite, StepUnderflow, Cancelled };
+/// Refuses, before a run starts, a run whose RK4 steps (duration/dt) or history rows
+/// (duration/output interval) exceed kSimulationSteps / kHistoryRows; the messages name
+/// the inputs as given (e.g. "--duration", "scenario.json: /duration").
+void checkSimulationWork(const SimulationOptions& options, const std::string& duration_name,
+                         const std::string& dt_name, const std::string& interval_name);
+
+/// StepLimit: an adaptive (DP54) run took kSimulationSteps steps without reaching the end.
+enum class EndReason { TimeLimit, Event, NonFinite, StepUnderflow, Cancelled, StepLimit };
 std::string toString(EndReason reason);
 
 struct SimulationResult {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <deque>
 #include <locale>
+#include <memory>
 #include <sstream>
 #include <unordered_map>
 

@@ -183,7 +183,8 @@ BasinResult basinResultFromJson(const nlohmann::json& j, const std::string& file
                     std::to_string(expected.size()));
     for (size_t k = 0; k < expected.size(); ++k)
         if (labels.at(k).string() != expected[k])
-            labels.at(k).fail("'" + labels.at(k).string() + "' where the job has '" + expected[k] + "'");
+            labels.at(k).fail(std::string(1, '\'').append(labels.at(k).string()).append("' where the job has '")
+                                  .append(expected[k]).append("'"));
     r.labels = expected;
     const size_t nx = static_cast<size_t>(r.job.x_axis.count), ny = static_cast<size_t>(r.job.y_axis.count);
     const JsonCursor cells = root.child("cells");

@@ -84,7 +84,11 @@ int Arguments::integer(const std::string& name, int fallback) const {
     return fallback;
 }
 
-std::string quoted(const std::string& text) { return "'" + core::excerpt(text) + "'"; }
+std::string quoted(const std::string& text) {
+    // Built with append(): GCC 12 -O3 warns falsely (-Wrestrict) on "'" + string.
+    std::string q(1, '\'');
+    return q.append(core::excerpt(text)).append(1, '\'');
+}
 
 double parseNumber(const std::string& text, const std::string& what) {
     if (text.empty()) throw InputError(what + ": empty value, expected a number");

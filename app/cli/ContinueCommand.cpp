@@ -142,11 +142,10 @@ int run(const std::vector<std::string>& argv) {
     std::size_t points = 0;
     for (const auto& b : branches) points += b.points.size();
     if (points == 0) {
-        std::cerr << "spinscape continue: no point converged (stop: "
-                  << (branches.empty() ? std::string("no branch")
-                                       : cont::toString(branches[0].stop_backward) + "/" +
-                                             cont::toString(branches[0].stop_forward))
-                  << ")\n";
+        std::cerr << "spinscape continue: no point converged (stop: ";
+        if (branches.empty()) std::cerr << "no branch";
+        else std::cerr << cont::toString(branches[0].stop_backward) << "/" << cont::toString(branches[0].stop_forward);
+        std::cerr << ")\n";
         return 1;
     }
     return 0;

@@ -1,12 +1,28 @@
 #include "launcher/CommandLine.h"
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "cli/Command.h"
 #include "spinscape/core/Error.h"
 
 namespace spinscape::app {
+
+namespace {
+
+// An error is one line of readable length, whatever text (a 1 MB expression, a newline in
+// a file name) it quotes.
+std::string oneLine(const std::string& message) {
+    std::string out = message.substr(0, std::min<std::size_t>(message.size(), 1000));
+    for (char& c : out)
+        if (c == '\n' || c == '\r') c = ' ';
+    if (message.size() > 1000) out += "... (message cut)";
+    return out;
+}
+
+}  // namespace
 
 bool isTopLevelHelp(const std::vector<std::string>& args) {
     return !args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help");
@@ -40,10 +56,14 @@ int runCommand(const std::vector<std::string>& args) {
     try {
         return command->run(rest);
     } catch (const core::InputError& e) {
-        std::cerr << "spinscape " << command->name << ": " << e.what() << "\n";
+        std::cerr << "spinscape " << command->name << ": " << oneLine(e.what()) << "\n";
         return 2;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "spinscape " << command->name << ": out of memory (the work limits were lifted "
+                  << "with --allow-large?)\n";
+        return 3;
     } catch (const std::exception& e) {
-        std::cerr << "spinscape " << command->name << ": internal error: " << e.what() << "\n";
+        std::cerr << "spinscape " << command->name << ": internal error: " << oneLine(e.what()) << "\n";
         return 3;
     }
 }

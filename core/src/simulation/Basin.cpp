@@ -30,21 +30,41 @@ std::vector<std::string> BasinJob::labels() const {
     return out;
 }
 
+int BasinJob::layers() const {
+    long n = 1;
+    for (const auto& a : more_axes) n *= std::max(1, a.count);
+    return static_cast<int>(std::min<long>(n, 1L << 30));
+}
+
+int BasinJob::layerNode(int l, size_t a) const {
+    for (size_t k = 0; k < a; ++k) l /= more_axes[k].count;
+    return l % more_axes[a].count;
+}
+
+size_t BasinJob::gridCells() const {
+    return static_cast<size_t>(x_axis.count) * static_cast<size_t>(y_axis.count) * static_cast<size_t>(layers());
+}
+
 void BasinJob::validate(const DynamicalSystem& system) const {
-    for (const BasinAxis* a : {&x_axis, &y_axis}) {
+    std::vector<const BasinAxis*> axes{&x_axis, &y_axis};
+    for (const auto& a : more_axes) axes.push_back(&a);
+    for (size_t k = 0; k < axes.size(); ++k) {
+        const BasinAxis* a = axes[k];
         if (!system.stateIndex(a->name) && !system.parameterIndex(a->name))
             throw InputError("basin: axis '" + a->name + "' is not a state or parameter of " +
                              system.name());
         if (a->count < 1 || a->count > 100000)
             throw InputError("basin: axis '" + a->name + "' needs 1..100000 nodes");
         if (!(a->hi >= a->lo)) throw InputError("basin: axis '" + a->name + "' has hi < lo");
+        for (size_t m = 0; m < k; ++m)
+            if (axes[m]->name == a->name) throw InputError("basin: axis '" + a->name + "' is given twice");
     }
-    if (x_axis.name == y_axis.name) throw InputError("basin: the two axes are the same");
+    if (gridCells() > 100000000u) throw InputError("basin: the grid has more than 1e8 cells");
     if (x0.size() != system.stateCount() || parameters.size() != system.parameterCount())
         throw InputError("basin: base state/parameters do not match " + system.name());
     if (!(duration > 0.0)) throw InputError("basin: duration must be > 0 s");
     if (i_begin < 0 || iEnd() > x_axis.count || i_begin >= iEnd() || j_begin < 0 ||
-        jEnd() > y_axis.count || j_begin >= jEnd())
+        jEnd() > y_axis.count || j_begin >= jEnd() || l_begin < 0 || lEnd() > layers() || l_begin >= lEnd())
         throw InputError("basin: chunk index range outside the grid");
     integrator.validate("basin integrator");
 }
@@ -73,6 +93,7 @@ size_t BasinResult::computedCount() const {
 
 void BasinResult::merge(const BasinResult& chunk) {
     if (chunk.job.x_axis.count != job.x_axis.count || chunk.job.y_axis.count != job.y_axis.count ||
+        chunk.job.layers() != job.layers() ||
         chunk.labels != labels || chunk.cells.size() != cells.size())
         throw InputError("basin merge: the chunk belongs to a different grid");
     for (size_t k = 0; k < cells.size(); ++k)
@@ -89,10 +110,9 @@ BasinResult runBasin(const DynamicalSystem& system, const BasinJob& job, int thr
     BasinResult result;
     result.job = job;
     result.labels = job.labels();
-    const int nx = job.x_axis.count;
-    result.cells.assign(static_cast<size_t>(nx) * job.y_axis.count, BasinCell{});
+    result.cells.assign(job.gridCells(), BasinCell{});
     const int ni = job.iEnd() - job.i_begin, nj = job.jEnd() - job.j_begin;
-    const size_t total = static_cast<size_t>(ni) * nj;
+    const size_t total = static_cast<size_t>(ni) * nj * static_cast<size_t>(job.lEnd() - job.l_begin);
     std::atomic<size_t> next{0};
     std::atomic<bool> stopped{false};
     size_t done = 0;
@@ -114,14 +134,17 @@ BasinResult runBasin(const DynamicalSystem& system, const BasinJob& job, int thr
                 return;
             }
             const int i = job.i_begin + static_cast<int>(k % ni);
-            const int j = job.j_begin + static_cast<int>(k / ni);
+            const int j = job.j_begin + static_cast<int>(k / ni % nj);
+            const int l = job.l_begin + static_cast<int>(k / ni / nj);
             Vector x = job.x0, p = job.parameters;
             setAxis(system, job.x_axis, job.x_axis.node(i), x, p);
             setAxis(system, job.y_axis, job.y_axis.node(j), x, p);
+            for (size_t a = 0; a < job.more_axes.size(); ++a)
+                setAxis(system, job.more_axes[a], job.more_axes[a].node(job.layerNode(l, a)), x, p);
             ControlledSystem rhs(system, p, {});
             const SimulationResult run = Simulator(rhs, sim).run(x);
             const Classification c = classifyRun(rhs, run, job.classifier);
-            BasinCell& cell = result.cells[static_cast<size_t>(j) * nx + i];
+            BasinCell& cell = result.cells[job.cellIndex(i, j, l)];
             cell.label = c.kind == AttractorKind::KnownEquilibrium
                              ? c.equilibrium
                              : equilibria + static_cast<int>(std::find(std::begin(kOtherKinds),

@@ -44,7 +44,7 @@ nlohmann::json toJson(const BasinJob& job, const DynamicalSystem& system) {
     for (const auto& e : job.classifier.equilibria)
         eq.push_back({{"label", e.label}, {"state", named(system.states(), e.x)}});
     const auto& c = job.classifier;
-    return {{"format", "spinscape-basin-job"},
+    nlohmann::json out = {{"format", "spinscape-basin-job"},
             {"version", 1},
             {"model", job.model},
             {"formulation", job.formulation},
@@ -71,14 +71,20 @@ nlohmann::json toJson(const BasinJob& job, const DynamicalSystem& system) {
               {"capture_ratio", c.capture_ratio}}},
             {"chunk", {{"i_begin", job.i_begin}, {"i_end", job.iEnd()},
                        {"j_begin", job.j_begin}, {"j_end", job.jEnd()}}}};
+    if (!job.more_axes.empty()) {  // N-D grids only, so 2-D job files stay as they were
+        for (const auto& a : job.more_axes) out["more_axes"].push_back(axisJson(a));
+        out["chunk"]["l_begin"] = job.l_begin;
+        out["chunk"]["l_end"] = job.lEnd();
+    }
+    return out;
 }
 
 BasinJob basinJobFromJson(const nlohmann::json& j, const std::string& file,
                           const DynamicalSystem& system) {
     JsonCursor root(j, file);
     root.allowOnly({"format", "version", "model", "formulation", "state", "parameters", "x_axis",
-                    "y_axis", "duration", "integrator", "output_interval", "classifier",
-                    "chunk", "description"});
+                    "y_axis", "more_axes", "duration", "integrator", "output_interval",
+                    "classifier", "chunk", "description"});
     if (root.string("format", "spinscape-basin-job") != "spinscape-basin-job")
         root.child("format").fail("expected \"spinscape-basin-job\"");
     BasinJob job;
@@ -92,6 +98,9 @@ BasinJob basinJobFromJson(const nlohmann::json& j, const std::string& file,
                          : system.defaultParameters();
     job.x_axis = axisFrom(root.child("x_axis"));
     job.y_axis = axisFrom(root.child("y_axis"));
+    if (root.has("more_axes"))
+        for (size_t k = 0; k < root.child("more_axes").size(); ++k)
+            job.more_axes.push_back(axisFrom(root.child("more_axes").at(k)));
     job.duration = root.number("duration", job.duration);
     job.output_interval = root.number("output_interval", job.output_interval);
     if (root.has("integrator")) {
@@ -127,11 +136,13 @@ BasinJob basinJobFromJson(const nlohmann::json& j, const std::string& file,
     }
     if (root.has("chunk")) {
         JsonCursor c = root.child("chunk");
-        c.allowOnly({"i_begin", "i_end", "j_begin", "j_end"});
+        c.allowOnly({"i_begin", "i_end", "j_begin", "j_end", "l_begin", "l_end"});
         job.i_begin = static_cast<int>(c.number("i_begin", 0));
         job.i_end = static_cast<int>(c.number("i_end", -1));
         job.j_begin = static_cast<int>(c.number("j_begin", 0));
         job.j_end = static_cast<int>(c.number("j_end", -1));
+        job.l_begin = static_cast<int>(c.number("l_begin", 0));
+        job.l_end = static_cast<int>(c.number("l_end", -1));
     }
     try {
         job.validate(system);
@@ -149,7 +160,9 @@ nlohmann::json toJson(const BasinResult& result, const DynamicalSystem& system) 
             {"job", toJson(result.job, system)},
             {"labels", result.labels},
             {"grid", {{"nx", result.job.x_axis.count}, {"ny", result.job.y_axis.count},
-                      {"order", "row j (y) major: index = j * nx + i; -1 = not computed"}}},
+                      {"layers", result.job.layers()},
+                      {"order", "index = (l * ny + j) * nx + i, l the layer of the further axes; "
+                                "-1 = not computed"}}},
             {"cells", cells},
             {"cancelled", result.cancelled},
             {"seconds", result.seconds}};
@@ -166,15 +179,19 @@ void writeBasinCsv(const std::string& path, const BasinResult& result,
     writeFileAtomically(path, [&](std::ostream& out) {
         out.precision(10);
         out << "i,j," << job.x_axis.name << "[" << unit(job.x_axis.name) << "],"
-            << job.y_axis.name << "[" << unit(job.y_axis.name) << "],"
-            << "label,label_index,t_end[s],period[s],distance\n";
-        for (int j = 0; j < job.y_axis.count; ++j)
-            for (int i = 0; i < job.x_axis.count; ++i) {
-                const BasinCell& c = result.cell(i, j);
-                out << i << ',' << j << ',' << job.x_axis.node(i) << ',' << job.y_axis.node(j)
-                    << ',' << (c.label >= 0 ? result.labels[c.label] : "not_run") << ','
-                    << c.label << ',' << c.t_end << ',' << c.period << ',' << c.distance << '\n';
-            }
+            << job.y_axis.name << "[" << unit(job.y_axis.name) << "],";
+        for (const auto& a : job.more_axes) out << a.name << "[" << unit(a.name) << "],";
+        out << "label,label_index,t_end[s],period[s],distance\n";
+        for (int l = 0; l < job.layers(); ++l)
+            for (int j = 0; j < job.y_axis.count; ++j)
+                for (int i = 0; i < job.x_axis.count; ++i) {
+                    const BasinCell& c = result.cell(i, j, l);
+                    out << i << ',' << j << ',' << job.x_axis.node(i) << ',' << job.y_axis.node(j) << ',';
+                    for (size_t a = 0; a < job.more_axes.size(); ++a)
+                        out << job.more_axes[a].node(job.layerNode(l, a)) << ',';
+                    out << (c.label >= 0 ? result.labels[c.label] : "not_run") << ',' << c.label << ','
+                        << c.t_end << ',' << c.period << ',' << c.distance << '\n';
+                }
     });
 }
 

@@ -1,8 +1,9 @@
 #pragma once
-// Basins of attraction over a 2-D slice of initial states and/or parameters (Jahnke's "next
-// step"; the open question of the ALFLEX paper: which attractor a motion converges to).
-// A BasinJob is plain data that serialises to JSON, so a grid splits into chunks
-// (rectangular index sub-ranges) that run anywhere and merge back into one BasinResult.
+// Basins of attraction over a grid of initial states and/or parameters (Jahnke's "next
+// step"; the open question of the ALFLEX paper: which attractor a motion converges to): two
+// axes x, y and optionally more (an N-D grid, issue 16). A BasinJob is plain data that
+// serialises to JSON, so a grid splits into chunks (index sub-ranges) that run anywhere and
+// merge back into one BasinResult.
 
 #include <atomic>
 #include <functional>
@@ -29,16 +30,31 @@ struct BasinJob {
     Vector x0;                ///< base initial state, internal units
     Vector parameters;        ///< base parameters, internal units
     BasinAxis x_axis, y_axis;
+    /// Axes beyond x and y (N-D grids). Their node combinations are the grid's layers,
+    /// layer l = k3 + n3 * (k4 + n4 * ...) for node k3 of the third axis, k4 of the fourth...
+    std::vector<BasinAxis> more_axes;
     double duration = 30.0;   ///< per cell [s]
     IntegratorOptions integrator;
     double output_interval = 0.05;  ///< tail sampling for the recurrence test [s]
     ClassifierOptions classifier;
     /// The chunk: cells i in [i_begin, i_end) along x, j in [j_begin, j_end) along y.
     int i_begin = 0, i_end = -1, j_begin = 0, j_end = -1;  ///< -1 = to the axis end
+    int l_begin = 0, l_end = -1;  ///< layers [l_begin, l_end) of an N-D grid
 
     int iEnd() const { return i_end < 0 ? x_axis.count : i_end; }
     int jEnd() const { return j_end < 0 ? y_axis.count : j_end; }
-    /// Splits the chunk into nx x ny sub-chunks covering it exactly.
+    int lEnd() const { return l_end < 0 ? layers() : l_end; }
+    /// Product of the node counts of more_axes (1 for a 2-D grid).
+    int layers() const;
+    /// Node index along more_axes[a] of layer l.
+    int layerNode(int l, size_t a) const;
+    /// Cells of the whole grid: nx * ny * layers.
+    size_t gridCells() const;
+    size_t cellIndex(int i, int j, int l) const {
+        return (static_cast<size_t>(l) * static_cast<size_t>(y_axis.count) + static_cast<size_t>(j)) *
+                   static_cast<size_t>(x_axis.count) + static_cast<size_t>(i);
+    }
+    /// Splits the chunk into nx x ny sub-chunks covering it exactly (layers kept whole).
     std::vector<BasinJob> split(int nx, int ny) const;
     /// Throws InputError naming the problem (unknown axis name, bad counts or ranges).
     void validate(const DynamicalSystem& system) const;
@@ -62,11 +78,11 @@ struct BasinCell {
 struct BasinResult {
     BasinJob job;                     ///< the whole grid's job (chunk = full range after merge)
     std::vector<std::string> labels;
-    std::vector<BasinCell> cells;     ///< x_axis.count * y_axis.count, index j * nx + i
+    std::vector<BasinCell> cells;     ///< job.gridCells(), index (l * ny + j) * nx + i
     bool cancelled = false;
     double seconds = 0.0;             ///< wall time of the computation
 
-    const BasinCell& cell(int i, int j) const { return cells[j * job.x_axis.count + i]; }
+    const BasinCell& cell(int i, int j, int l = 0) const { return cells[job.cellIndex(i, j, l)]; }
     /// Copies the computed cells of a chunk result in; InputError when grids differ.
     void merge(const BasinResult& chunk);
     size_t computedCount() const;
@@ -79,8 +95,8 @@ BasinResult runBasin(const DynamicalSystem& system, const BasinJob& job, int thr
                      const std::atomic<bool>* cancel = nullptr);
 
 nlohmann::json toJson(const BasinResult& result, const DynamicalSystem& system);
-/// CSV: one row per cell: i, j, <x axis>[unit], <y axis>[unit], label, label_index, t_end[s],
-/// period[s], distance.
+/// CSV: one row per cell: i, j, <x axis>[unit], <y axis>[unit], <each further axis>[unit],
+/// label, label_index, t_end[s], period[s], distance.
 void writeBasinCsv(const std::string& path, const BasinResult& result,
                    const DynamicalSystem& system);
 

@@ -32,9 +32,28 @@ bool isStable(const DynamicalSystem& system, const Vector& x, const Vector& p, M
 
 }  // namespace
 
-CountGrid countEquilibriaGrid(const DynamicalSystem& system, const CountGridOptions& o,
-                              const std::function<bool(int, int)>& progress) {
-    o.validate(system);
+namespace {
+
+/// Counts at node (i, j) into g, warm-started from `previous` (replaced by this node's roots).
+long countNode(const DynamicalSystem& system, const CountGridOptions& o, int i, int j, std::vector<Vector>& previous,
+               CountGrid& g, Matrix& J) {
+    Vector p = o.parameters;
+    p[o.parameter1] = g.parameter1_values[static_cast<std::size_t>(i)];
+    p[o.parameter2] = g.parameter2_values[static_cast<std::size_t>(j)];
+    DiscoveryOptions d = o.discovery;
+    if (o.warm_start) d.extra_starts.insert(d.extra_starts.begin(), previous.begin(), previous.end());
+    const DiscoveryResult r = findEquilibria(system, p, d);
+    g.counts(j, i) = static_cast<int>(r.equilibria.size());
+    int stable = 0;
+    for (const Vector& x : r.equilibria) stable += isStable(system, x, p, J) ? 1 : 0;
+    g.stable_counts(j, i) = stable;
+    previous = r.equilibria;
+    return r.newton_solves + r.deflated_solves;
+}
+
+}  // namespace
+
+CountGrid emptyCountGrid(const CountGridOptions& o) {
     CountGrid g;
     g.parameter1 = o.parameter1;
     g.parameter2 = o.parameter2;
@@ -44,23 +63,30 @@ CountGrid countEquilibriaGrid(const DynamicalSystem& system, const CountGridOpti
         g.parameter2_values.push_back(o.parameter2_min + (o.parameter2_max - o.parameter2_min) * j / (o.steps2 - 1));
     g.counts = Eigen::MatrixXi::Constant(o.steps2, o.steps1, -1);
     g.stable_counts = Eigen::MatrixXi::Constant(o.steps2, o.steps1, -1);
+    return g;
+}
+
+long countEquilibriaRow(const DynamicalSystem& system, const CountGridOptions& o, int j, CountGrid& grid) {
+    o.validate(system);
+    if (j < 0 || j >= o.steps2 || grid.counts.rows() != o.steps2 || grid.counts.cols() != o.steps1)
+        throw InputError("count grid: row " + std::to_string(j) + " is outside the grid");
+    Matrix J(system.stateCount(), system.stateCount());
+    std::vector<Vector> previous;
+    long solves = 0;
+    for (int i = 0; i < o.steps1; ++i) solves += countNode(system, o, i, j, previous, grid, J);
+    return solves;
+}
+
+CountGrid countEquilibriaGrid(const DynamicalSystem& system, const CountGridOptions& o,
+                              const std::function<bool(int, int)>& progress) {
+    o.validate(system);
+    CountGrid g = emptyCountGrid(o);
     Matrix J(system.stateCount(), system.stateCount());
     std::vector<Vector> previous;
     for (int j = 0; j < o.steps2; ++j) {
         for (int k = 0; k < o.steps1; ++k) {
             const int i = (j % 2 == 0) ? k : o.steps1 - 1 - k;  // serpentine: neighbours in turn
-            Vector p = o.parameters;
-            p[o.parameter1] = g.parameter1_values[static_cast<std::size_t>(i)];
-            p[o.parameter2] = g.parameter2_values[static_cast<std::size_t>(j)];
-            DiscoveryOptions d = o.discovery;
-            if (o.warm_start) d.extra_starts.insert(d.extra_starts.begin(), previous.begin(), previous.end());
-            const DiscoveryResult r = findEquilibria(system, p, d);
-            g.newton_solves += r.newton_solves + r.deflated_solves;
-            g.counts(j, i) = static_cast<int>(r.equilibria.size());
-            int stable = 0;
-            for (const Vector& x : r.equilibria) stable += isStable(system, x, p, J) ? 1 : 0;
-            g.stable_counts(j, i) = stable;
-            previous = r.equilibria;
+            g.newton_solves += countNode(system, o, i, j, previous, g, J);
         }
         if (progress && !progress(j + 1, o.steps2)) break;
     }

@@ -60,6 +60,14 @@ struct CatastropheMap {
 CountGrid countEquilibriaGrid(const DynamicalSystem& system, const CountGridOptions& options,
                               const std::function<bool(int, int)>& progress = {});
 
+/// The grid's node values with every count -1 (nothing computed). InputError for bad options.
+CountGrid emptyCountGrid(const CountGridOptions& options);
+
+/// Row j of the grid into `grid` (laid out by emptyCountGrid), swept from i = 0 with the
+/// warm start carried along this row only, so rows are independent chunks that give the
+/// same counts wherever and in whatever order they run (issue 16). Returns the solves spent.
+long countEquilibriaRow(const DynamicalSystem& system, const CountGridOptions& options, int j, CountGrid& grid);
+
 /// Connected regions of equal count (nodes with count < 0 are skipped).
 std::vector<MapRegion> labelRegions(const CountGrid& grid);
 

@@ -15,6 +15,8 @@ option(SPINSCAPE_WERROR "Treat compiler warnings as errors" OFF)
 option(SPINSCAPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPINSCAPE_BUILD_TESTS "Build the test suite" ON)
 option(SPINSCAPE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Grid commands (basin, map --counts) under mpirun/srun with Debian's Open MPI (docs/mpi.md).
+option(SPINSCAPE_MPI "Build the MPI runner of the grid commands" OFF)
 
 # ccache, when present, lets several build folders of one tree share object files.
 find_program(SPINSCAPE_CCACHE ccache)

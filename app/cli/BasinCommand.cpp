@@ -10,6 +10,8 @@
 
 #include "cli/Command.h"
 #include "cli/ModelOptions.h"
+#include "cli/grid/BasinGrid.h"
+#include "cli/grid/GridRun.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/io/AtomicFile.h"
 #include "spinscape/core/models/ModelRegistry.h"
@@ -35,6 +37,7 @@ Model:
 Grid and runs:
   --x NAME=LO:HI:N       first axis: N nodes from LO to HI inclusive
   --y NAME=LO:HI:N       second axis
+  --axis NAME=LO:HI:N    a further axis (an N-D grid, one CSV column per axis); repeatable
   --duration S           simulated time per cell [s] (default 30)
   --integrator M, --dt S rk4 (default, dt 0.01) or dp54
   --equilibrium LABEL:NAME=V,NAME=V,...
@@ -49,6 +52,8 @@ Jobs and chunks:
   --write-job FILE       write the job as JSON and exit
   --chunks NXxNY         with --write-job: write NX*NY chunk job files FILE.0.json, ...
   --merge FILE,FILE,...  merge chunk result JSON files (with --json/--output)
+  --chunk-cells N        cells per chunk of a run, its unit of checkpoints and of hand-out
+                         to MPI ranks (default 256)
 Output:
   --output FILE          CSV, one row per cell (i, j, axis values, label, ...)
   --json FILE            JSON grid result (labels, cells, job)
@@ -89,6 +94,9 @@ std::vector<OptionSpec> basinSpecs() {
                           "threads", "job", "write-job", "chunks", "merge", "output", "json"})
         specs.push_back({o});
     specs.push_back({"equilibrium", true, true});
+    specs.push_back({"axis", true, true});
+    specs.push_back({"chunk-cells"});
+    for (auto& s : gridOptionSpecs()) specs.push_back(s);
     return specs;
 }
 
@@ -112,6 +120,7 @@ core::BasinJob jobFromOptions(const Arguments& a, const ModelSelection& m) {
     job.parameters = m.parameters;
     job.x_axis = parseAxis(a.required("x"), "--x");
     job.y_axis = parseAxis(a.required("y"), "--y");
+    for (const auto& text : a.values("axis")) job.more_axes.push_back(parseAxis(text, "--axis"));
     job.duration = a.number("duration", 30.0);
     if (auto i = a.value("integrator")) job.integrator.kind = core::parseIntegratorKind(*i, "--integrator");
     job.integrator.dt = a.number("dt", 0.01);
@@ -164,6 +173,8 @@ int mergeResults(const Arguments& a) {
             merged = r;
             merged.job.i_begin = merged.job.j_begin = 0;
             merged.job.i_end = merged.job.j_end = -1;
+            merged.job.l_begin = 0;
+            merged.job.l_end = -1;
             first = false;
         } else {
             merged.merge(r);
@@ -206,23 +217,17 @@ int runBasinCommand(const std::vector<std::string>& args) {
     }
     const core::ModelContext ctx = core::modelContext(*system, job.model);
     (void)ctx;  // basin runs use no derived energies; the classifier works on the states
-    size_t last_percent = 101;
-    auto progress = [&](size_t done, size_t total) {
-        const size_t percent = 100 * done / total;
-        if (percent != last_percent && percent % 10 == 0) {
-            std::cerr << "basin: " << percent << "% (" << done << "/" << total << ")\n";
-            last_percent = percent;
-        }
-    };
-    const core::BasinResult result = core::runBasin(*system, job, a.integer("threads", 0), progress);
-    writeOutputs(a, result, *system);
-    return result.cancelled ? 1 : 0;
+    // In chunks (checkpoints, MPI ranks; docs/mpi.md); other ranks than 0 write nothing.
+    const std::optional<core::BasinResult> result = runBasinGrid(*system, job, a);
+    if (!result) return 0;
+    writeOutputs(a, *result, *system);
+    return result->cancelled ? 1 : 0;
 }
 
 }  // namespace
 
 static RegisterCommand registerBasin(
     {"basin", "basins of attraction over a 2-D slice of initial states or parameters",
-     withModelOptionsHelp(kHelp), runBasinCommand});
+     withModelOptionsHelp(kHelp) + kGridOptionsHelp, runBasinCommand});
 
 }  // namespace spinscape::app

@@ -5,10 +5,13 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "cli/Command.h"
 #include "cli/ContinuationCli.h"
+#include "cli/grid/GridRun.h"
+#include "cli/grid/MapGrid.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/analysis/CatastropheMap.h"
 #include "spinscape/core/analysis/SurfaceBuilder.h"
@@ -46,7 +49,10 @@ const char* const kHelp =
     "  --counts FILE.csv      catastrophe-map counts (P1, P2, count, stable_count)\n"
     "  --grid WxH             count grid nodes (default 41x41)\n"
     "  --starts N             random Newton starts per grid node (default 16, plus the\n"
-    "                         previous node's roots and deflation)\n";
+    "                         previous node's roots and deflation; each grid row is its own\n"
+    "                         warm-start chain, so any partition gives the same counts)\n"
+    "  --chunk-rows N         count grid rows per chunk, the unit of checkpoints and of\n"
+    "                         hand-out to MPI ranks; a chunk's rows run on the threads (default 4)\n";
 
 const char* const kExample =
     "\nExample:\n"
@@ -57,8 +63,10 @@ std::vector<OptionSpec> specs() {
     std::vector<OptionSpec> s = continuationOptionSpecs();
     for (OptionSpec o : std::vector<OptionSpec>{{"free"}, {"over"}, {"steps"}, {"lift"}, {"start"}, {"at"},
                                                 {"discover", false}, {"fold-curves"}, {"no-hopf", false},
-                                                {"output"}, {"csv"}, {"counts"}, {"grid"}, {"starts"}})
+                                                {"output"}, {"csv"}, {"counts"}, {"grid"}, {"starts"},
+                                                {"chunk-rows"}})
         s.push_back(o);
+    for (auto& o : gridOptionSpecs()) s.push_back(o);
     return s;
 }
 
@@ -69,9 +77,9 @@ an::FoldCurveMethod parseFoldCurves(const std::string& t) {
     throw InputError("--fold-curves: '" + t + "' (choices: two-parameter, located, off)");
 }
 
-an::CatastropheMap countMap(const core::DynamicalSystem& sys, const Arguments& args,
-                            const ParameterRange& r1, const ParameterRange& r2, const Vector& p,
-                            const an::EquilibriumSurface& surface) {
+/// The count grid through runGrid (chunks of rows, MPI ranks); nullopt on ranks other than 0.
+std::optional<an::CountGrid> countGrid(const core::DynamicalSystem& sys, const Arguments& args,
+                                       const ParameterRange& r1, const ParameterRange& r2, const Vector& p) {
     const auto [w, h] = parseSize(args.value("grid").value_or("41x41"), "--grid");
     if (w < 2 || h < 2 || w > 2001 || h > 2001) throw InputError("--grid: each side must be in [2, 2001]");
     an::CountGridOptions o;
@@ -87,9 +95,13 @@ an::CatastropheMap countMap(const core::DynamicalSystem& sys, const Arguments& a
     o.discovery.random_starts = args.integer("starts", 16);
     if (o.discovery.random_starts < 0) throw InputError("--starts: must not be negative");
     o.discovery.deflation_start_limit = 4;
+    return runCountGrid(sys, o, args);
+}
+
+an::CatastropheMap countMap(const core::DynamicalSystem& sys, an::CountGrid grid, const an::EquilibriumSurface& surface) {
     an::CatastropheMap map;
     map.system_name = sys.name();
-    map.grid = an::countEquilibriaGrid(sys, o);
+    map.grid = std::move(grid);
     map.regions = an::labelRegions(map.grid);
     map.curves = surface.fold_curves;
     an::crossCheckCurves(map);
@@ -109,6 +121,10 @@ int run(const std::vector<std::string>& argv) {
     if (r1.index == r2.index) throw InputError("--over: must name another parameter than --free");
     const int steps = args.integer("steps", 21);
     if (steps < 1 || steps > 1001) throw InputError("--steps: must be in [1, 1001]");
+    // The count grid first: it is what MPI ranks share; the surface then runs on rank 0.
+    std::optional<an::CountGrid> grid;
+    if (args.has("counts")) grid = countGrid(sys, args, r1, r2, loaded.parameters);
+    if (!isResultProcess()) return 0;
     an::SurfaceOptions o;
     o.parameter1 = r1.index;
     o.parameter2 = r2.index;
@@ -136,8 +152,8 @@ int run(const std::vector<std::string>& argv) {
     j["run"] = runRecord("map", argv, loaded);
     j["run"]["note"] = note;
     std::string counts_summary;
-    if (args.has("counts")) {
-        const an::CatastropheMap map = countMap(sys, args, r1, r2, loaded.parameters, surface);
+    if (grid) {
+        const an::CatastropheMap map = countMap(sys, std::move(*grid), surface);
         an::writeText(*args.value("counts"), an::countsCsv(sys, map.grid));
         j["catastrophe_map"] = an::catastropheMapJson(sys, map);
         std::map<int, int> per_count;
@@ -160,7 +176,7 @@ int run(const std::vector<std::string>& argv) {
 }
 
 const RegisterCommand registration({"map", "equilibrium surface over two parameters, fold/Hopf curves, equilibrium counts",
-                                    std::string(kHelp) + kContinuationOptionsHelp + kExample, run});
+                                    std::string(kHelp) + kContinuationOptionsHelp + kGridOptionsHelp + kExample, run});
 
 }  // namespace
 }  // namespace spinscape::app

@@ -38,15 +38,36 @@ std::vector<double> nodesOf(const std::vector<double>& values) {
     return nodes;
 }
 
+/// Rows of the 2-D slice of an N-D grid: the further axes (the columns between y and
+/// "label") at the nodes nearest to `slice`'s values, their lowest nodes when not given.
+std::vector<bool> sliceRows(const core::CsvTable& table, std::size_t label_col, const nlohmann::json& slice) {
+    std::vector<bool> keep(table.rows.size(), true);
+    for (std::size_t c = 4; c < label_col; ++c) {
+        const auto values = table.numbers(c);
+        const auto nodes = nodesOf(values);
+        const std::string name = table.header[c].substr(0, table.header[c].find('['));
+        double at = nodes.front();
+        if (slice.contains(name)) {
+            if (!slice[name].is_number()) throw InputError(table.source + ": slice value of '" + name + "' is not a number");
+            const double want = slice[name].get<double>();
+            for (double v : nodes) at = std::abs(v - want) < std::abs(at - want) ? v : at;
+        }
+        for (std::size_t r = 0; r < keep.size(); ++r) keep[r] = keep[r] && values[r] == at;
+    }
+    return keep;
+}
+
 }  // namespace
 
-void plotBasin(widgets::PlotPanel& panel, const core::CsvTable& table, const std::string& title) {
+void plotBasin(widgets::PlotPanel& panel, const core::CsvTable& table, const std::string& title,
+               const nlohmann::json& slice) {
     // Columns: i, j, <x axis>, <y axis>, label, label_index, ... (BasinJson's CSV).
     if (table.header.size() < 6 || table.header[0] != "i" || table.header[1] != "j")
         throw InputError(table.source + ": not a basin grid (expected columns i, j, x, y, label, ...)");
     const auto ii = table.numbers(0), jj = table.numbers(1), xs = table.numbers(2), ys = table.numbers(3);
     const auto index = table.numbers(table.require("label_index"));
     const std::size_t label_col = table.require("label");
+    const std::vector<bool> in_slice = sliceRows(table, label_col, slice);
     const auto x_nodes = nodesOf(xs), y_nodes = nodesOf(ys);
     const int nx = static_cast<int>(x_nodes.size()), ny = static_cast<int>(y_nodes.size());
     panel.clear();
@@ -57,7 +78,7 @@ void plotBasin(widgets::PlotPanel& panel, const core::CsvTable& table, const std
     std::map<int, std::pair<std::string, int>> labels;  // index -> (name, cells)
     int top = 0;
     for (std::size_t r = 0; r < table.rows.size(); ++r) {
-        if (!std::isfinite(index[r]) || index[r] < 0) continue;  // a cell not computed
+        if (!in_slice[r] || !std::isfinite(index[r]) || index[r] < 0) continue;  // not computed
         const int k = static_cast<int>(index[r]);
         map->data()->setCell(static_cast<int>(ii[r]), static_cast<int>(jj[r]), k);
         auto& entry = labels[k];
@@ -76,7 +97,7 @@ void plotBasin(widgets::PlotPanel& panel, const core::CsvTable& table, const std
     map->setInterpolate(false);
     map->setTightBoundary(false);
     map->removeFromLegend();
-    const std::size_t total = table.rows.size();
+    const auto total = static_cast<std::size_t>(std::count(in_slice.begin(), in_slice.end(), true));
     for (const auto& [k, entry] : labels) {  // legend entries: an empty graph per label
         QCPGraph* key = plot->addGraph();
         key->setLineStyle(QCPGraph::lsNone);
@@ -100,7 +121,7 @@ std::vector<fs::path> drawBasinMap(const core::Session& session, const core::Ses
     ensureQtApplication();
     const auto table = core::readCsv(runOutput(session, runOf(figure), "output", output_dir, where(figure)));
     widgets::PlotPanel panel;
-    plotBasin(panel, table, stringField(figure, "title"));
+    plotBasin(panel, table, stringField(figure, "title"), figure.spec.value("slice", nlohmann::json::object()));
     return {savePlot(panel, figure, output_dir)};
 }
 

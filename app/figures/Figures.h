@@ -35,7 +35,10 @@ void plotTimeSeries(widgets::PlotPanel& panel, const core::CsvTable& table,
                     const std::vector<std::string>& columns, const std::string& title = "");
 /// A basin grid CSV written by `spinscape basin`: one colour per attractor label, a legend
 /// with each label's share of the cells.
-void plotBasin(widgets::PlotPanel& panel, const core::CsvTable& table, const std::string& title = "");
+/// An N-D grid is shown in the 2-D slice where each further axis is at the node nearest to
+/// slice[name] (its lowest node when absent).
+void plotBasin(widgets::PlotPanel& panel, const core::CsvTable& table, const std::string& title = "",
+               const nlohmann::json& slice = nlohmann::json::object());
 /// The "y" of a time-plot figure: one column name or a list.
 std::vector<std::string> timePlotColumns(const core::SessionFigure& figure);
 

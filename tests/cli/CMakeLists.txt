@@ -13,6 +13,9 @@ target_link_libraries(spinscape_cli_tests PRIVATE
 set_target_properties(spinscape_cli_tests PROPERTIES ENABLE_EXPORTS ON)
 target_include_directories(spinscape_cli_tests PRIVATE ${SPINSCAPE_TEST_PATHS_DIR})
 add_dependencies(spinscape_cli_tests spinscape)
+if(SPINSCAPE_MPI)  # the mpirun tests of test_mpi_grid.cpp
+  target_compile_definitions(spinscape_cli_tests PRIVATE SPINSCAPE_TEST_MPI=1)
+endif()
 gtest_discover_tests(spinscape_cli_tests
   PROPERTIES LABELS cli ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
   DISCOVERY_TIMEOUT 60)

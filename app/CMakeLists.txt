@@ -25,19 +25,32 @@ list(REMOVE_ITEM numeric_cli_sources ${drawing_cli_sources})
 
 # Compiled once, linked into both programs; an OBJECT library so no command's static
 # RegisterCommand is dropped by the linker.
-add_library(spinscape_cli OBJECT ${numeric_cli_sources} launcher/CommandLine.cpp)
+# The grid runner (cli/grid/GridRun.cpp) is compiled twice: without MPI into every program's
+# numeric half, and with MPI (plus cli/grid/Mpi*.cpp) into spinscape-mpi only, so mpi.h and
+# Open MPI's libraries are seen by no other file and loaded by no other program.
+set(grid_run_source ${CMAKE_CURRENT_SOURCE_DIR}/cli/grid/GridRun.cpp)
+list(FILTER numeric_cli_sources EXCLUDE REGEX "/cli/grid/(GridRun|Mpi[^/]*)[.]cpp$")
+add_library(spinscape_cli OBJECT ${numeric_cli_sources} launcher/CommandLine.cpp
+            launcher/MpiLauncher.cpp)
 target_include_directories(spinscape_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(spinscape_cli PUBLIC spinscape::core PRIVATE spinscape_warnings)
+add_library(spinscape_grid_serial OBJECT ${grid_run_source})
+target_link_libraries(spinscape_grid_serial PRIVATE spinscape_cli spinscape_warnings)
 
 # The build tree has the installed layout (bin/, libexec/spinscape/, share/spinscape/), so
 # both programs find each other and the resources by relative paths in either place.
 file(RELATIVE_PATH studio_from_bin /prefix/${CMAKE_INSTALL_BINDIR}
      /prefix/${SPINSCAPE_STUDIO_DIR}/spinscape-studio)
+file(RELATIVE_PATH mpi_from_bin /prefix/${CMAKE_INSTALL_BINDIR}
+     /prefix/${SPINSCAPE_STUDIO_DIR}/spinscape-mpi)
 
 add_executable(spinscape main.cpp launcher/StudioLauncher.cpp)
-target_link_libraries(spinscape PRIVATE spinscape_cli spinscape::core spinscape_warnings)
+target_link_libraries(spinscape PRIVATE spinscape_cli spinscape_grid_serial spinscape::core
+  spinscape_warnings)
 set_source_files_properties(launcher/StudioLauncher.cpp PROPERTIES
   COMPILE_DEFINITIONS SPINSCAPE_STUDIO_FROM_BIN="${studio_from_bin}")
+set_source_files_properties(launcher/MpiLauncher.cpp PROPERTIES
+  COMPILE_DEFINITIONS SPINSCAPE_MPI_FROM_BIN="${mpi_from_bin}")
 set_target_properties(spinscape PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 file(GLOB_RECURSE studio_sources CONFIGURE_DEPENDS
@@ -49,9 +62,23 @@ add_executable(spinscape-studio ${studio_sources} ${drawing_cli_sources})
 # The shim comes first: it carries libOSMesa, which must precede glvnd's libOpenGL (pulled
 # in by Qt and VTK) so GL 1.1 calls bind to OSMesa (fact 4; check with LD_DEBUG=bindings).
 target_link_libraries(spinscape-studio PRIVATE
-  spinscape::render_glx_shim spinscape_cli spinscape::widgets spinscape::render spinscape::core
+  spinscape::render_glx_shim spinscape_cli spinscape_grid_serial spinscape::widgets spinscape::render spinscape::core
   Qt6::Widgets spinscape_warnings)
 set_target_properties(spinscape-studio PROPERTIES
   AUTOMOC ON ENABLE_EXPORTS ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${SPINSCAPE_STUDIO_DIR})
 # `spinscape` is only useful with its other half present.
 add_dependencies(spinscape spinscape-studio)
+
+# spinscape-mpi: the numeric commands with the MPI grid runner (docs/mpi.md). bin/spinscape
+# execs it when it finds itself started by mpirun/srun (launcher/MpiLauncher.cpp).
+if(SPINSCAPE_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  add_executable(spinscape-mpi launcher/MpiMain.cpp ${grid_run_source}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/grid/MpiGrid.cpp)
+  target_compile_definitions(spinscape-mpi PRIVATE SPINSCAPE_HAVE_MPI=1)
+  target_link_libraries(spinscape-mpi PRIVATE spinscape_cli spinscape::core MPI::MPI_CXX
+    spinscape_warnings)
+  set_target_properties(spinscape-mpi PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${SPINSCAPE_STUDIO_DIR})
+  add_dependencies(spinscape spinscape-mpi)
+endif()

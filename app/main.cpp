@@ -13,6 +13,7 @@
 
 #include "cli/Command.h"
 #include "launcher/CommandLine.h"
+#include "launcher/MpiLauncher.h"
 #include "launcher/StudioLauncher.h"
 
 int main(int argc, char** argv) {
@@ -27,5 +28,6 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (args.empty() || !CommandRegistry::instance().find(args[0])) return execStudio(argv);
+    if (launchedByMpi()) return execMpiProgram(argv);
     return runCommand(args);
 }

@@ -87,7 +87,7 @@ const std::map<std::string, Check>& checks() {
         {"size", size()}, {"grid", size()}, {"chunks", size()},
         {"set", assignment()}, {"state", assignment()}, {"perturb", assignment()},
         {"free", namedRange(true)}, {"over", namedRange(false)}, {"first", namedRange(false)},
-        {"x", axis()}, {"y", axis()},
+        {"x", axis()}, {"y", axis()}, {"axis", axis()}, {"chunk-cells", whole(1, 100000000)},
         // choices
         {"method", [](const std::string& v, const std::string& w) { core::continuation::parseContinuationMethod(v, w); }},
         {"detection", [](const std::string& v, const std::string& w) { core::continuation::parseDetectionLevel(v, w); }},

@@ -14,6 +14,9 @@ set_target_properties(spinscape_cli_tests PROPERTIES ENABLE_EXPORTS ON)
 target_include_directories(spinscape_cli_tests PRIVATE ${SPINSCAPE_TEST_PATHS_DIR})
 # The studio (a dependency of spinscape) and the man page: test_install.cpp installs the tree.
 add_dependencies(spinscape_cli_tests spinscape spinscape_man_page)
+if(SPINSCAPE_MPI)  # the mpirun tests of test_mpi_grid.cpp
+  target_compile_definitions(spinscape_cli_tests PRIVATE SPINSCAPE_TEST_MPI=1)
+endif()
 gtest_discover_tests(spinscape_cli_tests
   PROPERTIES LABELS cli ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:"
   DISCOVERY_TIMEOUT 60)

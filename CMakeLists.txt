@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(SPINSCAPE_CORE_ONLY "Build and test only core/ (needs Eigen, nlohmann-json, muparser)" OFF)
+option(SPINSCAPE_CORE_ONLY "Build and test only core/ (needs Eigen, nlohmann-json, muparser, tinyxml2)" OFF)
 option(SPINSCAPE_WERROR "Treat compiler warnings as errors" OFF)
 option(SPINSCAPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPINSCAPE_BUILD_TESTS "Build the test suite" ON)

@@ -1,9 +1,11 @@
-# core: the numerical library. C++ standard library, Eigen, nlohmann-json, muparser only;
+# core: the numerical library. C++ standard library, Eigen, nlohmann-json, muparser, tinyxml2 only;
 # never Qt or VTK, so batch jobs and bindings can use it alone.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
+# JSBSim and DAVE-ML import (core/src/import): an XML parser that keeps line numbers.
+find_package(tinyxml2 REQUIRED)
 find_package(Threads REQUIRED)
 
 # Sources are globbed so each area (dynamics, aero, continuation, simulation, io)
@@ -14,7 +16,7 @@ add_library(spinscape::core ALIAS spinscape_core)
 target_include_directories(spinscape_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(spinscape_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE PkgConfig::MUPARSER spinscape_warnings)
+  PRIVATE PkgConfig::MUPARSER tinyxml2::tinyxml2 spinscape_warnings)
 # The source tree's resources/ is compiled into one file only, so no other compile line
 # carries an absolute path and checkouts in different folders share ccache objects.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/io/ResourceDir.cpp PROPERTIES

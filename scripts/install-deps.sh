@@ -8,7 +8,7 @@ packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git ccache
   # core: linear algebra, file formats, expression models
-  libeigen3-dev nlohmann-json3-dev libmuparser-dev
+  libeigen3-dev nlohmann-json3-dev libmuparser-dev libtinyxml2-dev
   # render: VTK 9.1 (non-Qt modules only) and off-screen Mesa
   libvtk9-dev libosmesa6-dev libgl-dev libglew-dev
   # widgets/app: Qt 6 and QCustomPlot for Qt 6

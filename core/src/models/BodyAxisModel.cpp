@@ -112,6 +112,7 @@ private:
         ps.push_back(1);
         // Not with a spinning engine rotor (its gyroscopic moments break the mirror).
         if (data_->mass.engine_momentum_kgm2ps != 0.0) return;
+        if (!data_->mirror_symmetric || !data_->aerodynamics->mirrorSymmetric()) return;  // checked data
         symmetries_ = {Symmetry{"lateral mirror", Eigen::Map<Vector>(ss.data(), ss.size()),
                                 Eigen::Map<Vector>(ps.data(), ps.size())}};
     }

@@ -160,7 +160,8 @@ void WindAxisModel<Order>::buildVariables() {
     if (Order != 6) ps.push_back(1);     // g or V
     // The lateral mirror holds for Ixz != 0 but not with a spinning engine rotor: its
     // gyroscopic moments (-r h_e, +q h_e) change sign under the mirror.
-    if (data_->mass.engine_momentum_kgm2ps == 0.0)
+    // Imported data are checked for the mirror at load (AerodynamicModel::mirrorSymmetric).
+    if (data_->mass.engine_momentum_kgm2ps == 0.0 && data_->mirror_symmetric && data_->aerodynamics->mirrorSymmetric())
         this->symmetries_ = {Symmetry{"lateral mirror", Eigen::Map<Vector>(ss.data(), ss.size()),
                                   Eigen::Map<Vector>(ps.data(), ps.size())}};
 }

@@ -85,6 +85,9 @@ public:
                                                       AeroCoefficientGradient& grad) const;
     /// True when coefficientsWithGradient is analytic rather than differenced.
     virtual bool hasExactGradient() const { return false; }
+    /// False when the data break the lateral mirror (Cy, Cl, Cn odd and Cx, Cz, Cm even in
+    /// beta, p, r, delta_a, delta_r); the formulations then declare no mirror symmetry.
+    virtual bool mirrorSymmetric() const { return true; }
 };
 
 class Atmosphere {
@@ -133,6 +136,9 @@ struct AircraftData {
     bool has_rotary_balance = false;
     double rotary_on_above_alpha_rad = 55.0 / kDegPerRad;
     double rotary_off_below_alpha_rad = 30.0 / kDegPerRad;
+    /// False when something besides the aerodynamics breaks the lateral mirror (e.g. an
+    /// imported engine off the plane of symmetry); see AerodynamicModel::mirrorSymmetric.
+    bool mirror_symmetric = true;
     std::string model_file;           ///< the file it was loaded from (empty if built in code)
     std::vector<std::string> warnings;  ///< non-fatal problems found on load (unknown keys)
 };

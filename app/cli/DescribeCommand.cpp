@@ -8,6 +8,7 @@
 
 #include "cli/Command.h"
 #include "cli/ModelOptions.h"
+#include "spinscape/core/import/ImportReport.h"
 
 namespace spinscape::app {
 namespace {
@@ -55,6 +56,7 @@ int runDescribe(const std::vector<std::string>& args) {
                 if (sym.parameter_signs[k] < 0) flipped.push_back(s.parameters()[static_cast<size_t>(k)].name);
             j["symmetries"].push_back({{"name", sym.name}, {"negated", flipped}});
         }
+        if (const auto r = core::importReportOf(s)) j["import"] = core::formatImportReport(*r);
         std::cout << j.dump(2) << "\n";
         return 0;
     }
@@ -79,6 +81,8 @@ int runDescribe(const std::vector<std::string>& args) {
             if (sym.parameter_signs[k] < 0) std::cout << " " << s.parameters()[static_cast<size_t>(k)].name;
         std::cout << "\n";
     }
+    // What a JSBSim / DAVE-ML import found (the same text the GUI's model browser shows).
+    if (const auto r = core::importReportOf(s)) std::cout << core::formatImportReport(*r);
     return 0;
 }
 

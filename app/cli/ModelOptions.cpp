@@ -57,6 +57,8 @@ void checkModelFileSyntax(const std::string& model) {
         model.find('/') != std::string::npos || (model.size() > 5 && model.ends_with(".json"));
     std::error_code ec;
     if (!looks_like_path || !std::filesystem::is_regular_file(model, ec)) return;
+    const auto ext = std::filesystem::path(model).extension();
+    if (ext == ".xml" || ext == ".dml") return;  // JSBSim / DAVE-ML: the importer names file and line
     std::ifstream in(model, std::ios::binary);
     if (!in) return;
     std::ostringstream text;

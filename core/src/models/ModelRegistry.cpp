@@ -9,6 +9,8 @@
 #include "spinscape/core/aircraft/F16Aerodynamics.h"
 #include "spinscape/core/aircraft/ModelFileReader.h"
 #include "spinscape/core/equations/EquationModel.h"
+#include "spinscape/core/import/DavemlAerodynamics.h"
+#include "spinscape/core/import/JsbsimImporter.h"
 #include "spinscape/core/models/AircraftFormulations.h"
 #include "spinscape/core/models/AlflexModel.h"
 #include "spinscape/core/models/LinearDerivativeAerodynamics.h"
@@ -45,7 +47,8 @@ Kind kindOf(const json& root, const std::string& label) {
 
 fs::path resolve(const std::string& name_or_path) {
     const bool looks_like_path = name_or_path.find('/') != std::string::npos ||
-                                 (name_or_path.size() > 5 && name_or_path.ends_with(".json"));
+                                 (name_or_path.size() > 5 && name_or_path.ends_with(".json")) ||
+                                 (name_or_path.size() > 4 && (name_or_path.ends_with(".xml") || name_or_path.ends_with(".dml")));
     if (looks_like_path) {
         if (!fs::exists(name_or_path)) throw InputError("model file '" + name_or_path + "' does not exist");
         return name_or_path;
@@ -59,6 +62,17 @@ fs::path resolve(const std::string& name_or_path) {
     for (const auto& m : listModels()) names += (names.empty() ? "" : ", ") + m.name;
     throw InputError("unknown model '" + name_or_path + "' (built-in models: " + names +
                      "; or give a model file path)");
+}
+
+// JSBSim (.xml) and DAVE-ML (.dml) files are XML, told apart by their root element.
+bool isXmlModel(const fs::path& file) { return file.extension() == ".xml" || file.extension() == ".dml"; }
+
+std::unique_ptr<DynamicalSystem> loadXmlModel(const fs::path& file, const std::string& formulation) {
+    if (xmlRootName(file) == "DAVEfunc")
+        throw InputError(file.filename().string() + ": a DAVE-ML file holds only aerodynamics; open the Spinscape "
+                         "aircraft file that pairs it with mass and geometry (\"aerodynamics\": {\"model\": \"dave-ml\", "
+                         "\"file\": \"" + file.filename().string() + "\", ...}, docs/model-format.md)");
+    return makeAircraftSystem(std::make_shared<AircraftData>(importJsbsim(file)), formulation);
 }
 
 std::string alflexFormulation(const std::string& f, const std::string& label) {
@@ -116,7 +130,9 @@ void registerLinearDerivativeAerodynamics() {
 std::unique_ptr<DynamicalSystem> loadModel(const std::string& name_or_path, const std::string& formulation) {
     registerLinearDerivativeAerodynamics();
     registerF16Aerodynamics();
+    registerDavemlAerodynamics();
     const fs::path file = resolve(name_or_path);
+    if (isXmlModel(file)) return loadXmlModel(file, formulation);
     const std::string label = file.filename().string();
     const json root = readJsonFile(file);
     switch (kindOf(root, label)) {
@@ -138,6 +154,7 @@ std::unique_ptr<DynamicalSystem> loadModel(const std::string& name_or_path, cons
 
 std::vector<std::string> modelFormulations(const std::string& name_or_path) {
     const fs::path file = resolve(name_or_path);
+    if (isXmlModel(file)) return aircraftFormulations();
     const json root = readJsonFile(file);
     switch (kindOf(root, file.filename().string())) {
         case Kind::Alflex: return alflexFormulations();

@@ -28,6 +28,8 @@ std::vector<ModelInfo> listModels();
 /// in .json), dispatched on the file's kind: "format": "spinscape-aircraft" (or "kind":
 /// "aircraft") -> aircraft formulations; "kind": "alflex" -> alflex5/alflex7 ("5", "7" are
 /// accepted too); "kind": "equations" -> the equation model (formulation must be empty).
+/// A JSBSim aircraft file (.xml, <fdm_config>) is imported (import/JsbsimImporter.h); DAVE-ML
+/// aerodynamics come in through an aircraft file with "model": "dave-ml".
 /// Throws InputError naming the model or file and the problem.
 std::unique_ptr<DynamicalSystem> loadModel(const std::string& name_or_path,
                                            const std::string& formulation = "");

@@ -9,7 +9,7 @@ namespace spinscape::core {
 
 void writeHistoryCsv(const std::string& path, const SimulationResult& result) {
     writeFileAtomically(path, [&](std::ostream& out) {
-        out.precision(10);
+        out.precision(17);  // round-trip digits: a history row is a start (docs/pipeline.md)
         out << "t[s]";
         for (const auto& c : result.columns) out << ',' << c.header();
         out << '\n';

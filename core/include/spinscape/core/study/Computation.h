@@ -1,0 +1,90 @@
+#pragma once
+// One computation of a study: what to compute (kind and problem, in internal units), on
+// which model, with which options, and where it started from (its provenance). Plain data:
+// a worker thread gets a copy, so the study may change while it runs.
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "spinscape/core/DynamicalSystem.h"
+#include "spinscape/core/continuation/ContinuationOptions.h"
+#include "spinscape/core/continuation/ContinuationProblem.h"
+#include "spinscape/core/continuation/Curve.h"
+#include "spinscape/core/simulation/Basin.h"
+#include "spinscape/core/simulation/ControlSchedule.h"
+#include "spinscape/core/simulation/Integrator.h"
+
+namespace spinscape::core::study {
+
+enum class ComputationKind {
+    Continuation,  ///< one-parameter branch(es) of equilibria
+    Curve,         ///< two-parameter fold or Hopf curve from an LP/HB
+    Simulation,    ///< time history from an initial state under a control schedule
+    Basin,         ///< basins of attraction over a 2-D slice
+};
+std::string_view toString(ComputationKind kind);
+
+/// A model as the registry names it: "alflex", or a model file's path, and a formulation
+/// ("" = the model's default).
+struct ModelRef {
+    std::string name;
+    std::string formulation;
+    bool operator==(const ModelRef&) const = default;
+    /// "alflex" or "f111a/wind8".
+    std::string label() const;
+};
+
+/// Where a computation's start came from: point `point` or special point `special_point`
+/// of branch `branch` of computation `computation` (-1 where not applicable).
+struct Provenance {
+    int computation = -1;
+    int branch = -1;
+    int point = -1;
+    int special_point = -1;
+    std::string special_label;  ///< "HB", "LP", ... of that special point
+    /// "started from HB 2 of branch 1 of computation 3", or "" when nothing was used.
+    std::string describe() const;
+};
+
+struct ContinuationSpec {
+    continuation::ContinuationProblem problem;
+    bool both_directions = true;
+    bool discover = false;   ///< multi-start/deflation for disconnected branches, mirrors
+    bool switch_at_branch_points = false;
+    int random_starts = 64;  ///< per search value when discovering
+};
+
+struct CurveSpec {
+    continuation::CurveProblem problem;
+    bool both_directions = true;
+};
+
+struct SimulationSpec {
+    Vector parameters;     ///< all parameters, internal units
+    Vector initial_state;  ///< internal units
+    ControlSchedule schedule;
+    double duration_s = 20.0;
+    IntegratorOptions integrator;
+    double output_interval_s = 0.02;
+};
+
+struct Computation {
+    int id = -1;  ///< assigned by Study::add
+    std::string name;  ///< shown in the tree, e.g. "continuation in delta_a"
+    ComputationKind kind = ComputationKind::Continuation;
+    ModelRef model;
+    std::shared_ptr<const DynamicalSystem> system;  ///< shared with the study's model cache
+    continuation::ContinuationOptions options;      ///< continuation and curves
+    ContinuationSpec continuation;
+    CurveSpec curve;
+    SimulationSpec simulation;
+    BasinJob basin;
+    int basin_threads = 1;
+    Provenance provenance;
+
+    /// Checks the problem of its kind (InputError naming the field), without computing.
+    void validate() const;
+};
+
+}  // namespace spinscape::core::study

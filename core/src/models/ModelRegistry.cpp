@@ -132,7 +132,11 @@ LoadedModel loadModelWithInfo(const std::string& name_or_path, const std::string
     registerF16Aerodynamics();
     registerDavemlAerodynamics();
     const fs::path file = resolve(name_or_path);
-    if (isXmlModel(file)) return loadXmlModel(file, formulation);
+    if (isXmlModel(file)) {
+        LoadedModel xml;
+        xml.system = loadXmlModel(file, formulation);
+        return xml;
+    }
     const std::string label = file.filename().string();
     const json root = readJsonFile(file);
     LoadedModel m;

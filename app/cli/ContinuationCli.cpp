@@ -45,7 +45,14 @@ ParameterRange parseParameterRange(const core::DynamicalSystem& system, const st
     r.index = *k;
     const core::Variable& v = system.parameters()[static_cast<std::size_t>(r.index)];
     const double lo_model = v.toDisplay(v.lower), hi_model = v.toDisplay(v.upper);
-    const std::string model_range = "[" + shortNumber(lo_model) + ", " + shortNumber(hi_model) + "] " + v.display_unit;
+    // Appended piecewise: GCC 12 at -O3 warns falsely (-Wrestrict, its PR 105329) on
+    // "literal" + std::string&& here.
+    std::string model_range = "[";
+    model_range += shortNumber(lo_model);
+    model_range += ", ";
+    model_range += shortNumber(hi_model);
+    model_range += "] ";
+    model_range += v.display_unit;
     if (eq == std::string::npos) {
         if (!std::isfinite(v.lower) || !std::isfinite(v.upper))
             throw InputError(option + " " + r.name + ": the model gives no range for " + r.name +

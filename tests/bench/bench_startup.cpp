@@ -85,6 +85,16 @@ void BM_AlflexBranchOfTheExample(benchmark::State& state) {
 }
 BENCHMARK(BM_AlflexBranchOfTheExample)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
+// The same without --discover (its multistart Newton, 64 starts at each of several delta_a
+// values, is most of the command's CPU): what a plain branch costs as a process.
+void BM_AlflexBranchWithoutDiscovery(benchmark::State& state) {
+    runProcesses(state, {SPINSCAPE_EXE, "continue", "--model", "alflex", "--free", "delta_a=-20:20",
+                         "--set", "delta_e=7", "--start", "trivial", "--both", "--show", "p",
+                         "--output", scratch("plain-branches.csv")});
+    std::filesystem::remove(scratch("plain-branches.csv"));
+}
+BENCHMARK(BM_AlflexBranchWithoutDiscovery)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
 void BM_StudioStartup(benchmark::State& state) { runProcesses(state, {SPINSCAPE_EXE, "gui", "--help"}); }
 BENCHMARK(BM_StudioStartup)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(1.0);
 

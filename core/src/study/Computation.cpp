@@ -11,6 +11,7 @@ std::string_view toString(ComputationKind kind) {
         case ComputationKind::Curve: return "curve";
         case ComputationKind::Simulation: return "simulation";
         case ComputationKind::Basin: return "basin";
+        case ComputationKind::Surface: return "surface";
     }
     return "?";
 }
@@ -51,6 +52,7 @@ void Computation::validate() const {
             if (!(simulation.duration_s > 0)) throw InputError("simulation duration: must be > 0 s");
             break;
         case ComputationKind::Basin: basin.validate(*system); break;
+        case ComputationKind::Surface: surface.validate(*system); break;
     }
 }
 

@@ -162,6 +162,16 @@ void runBasinComputation(const Computation& c, const RunControl& control, Result
     if (result.basin->cancelled) result.status = ResultStatus::Cancelled;
 }
 
+void runSurface(const Computation& c, const RunControl& control, Result& result) {
+    std::size_t rows_done = 0;
+    auto progress = [&](std::size_t done, std::size_t) {
+        rows_done = done;
+        return !cancelled(control);
+    };
+    result.surface = analysis::buildEquilibriumSurface(c.system, c.surface, progress);
+    if (cancelled(control) && rows_done < c.surface.parameter2_values.size()) result.status = ResultStatus::Cancelled;
+}
+
 }  // namespace
 
 Result runComputation(const Computation& computation, const RunControl& control) {
@@ -175,6 +185,7 @@ Result runComputation(const Computation& computation, const RunControl& control)
             case ComputationKind::Curve: runCurve(computation, control, result); break;
             case ComputationKind::Simulation: runSimulation(computation, control, result); break;
             case ComputationKind::Basin: runBasinComputation(computation, control, result); break;
+            case ComputationKind::Surface: runSurface(computation, control, result); break;
         }
     } catch (const std::exception& e) {
         // Exceptions never leave a worker: a failure is a result with its reason.

@@ -23,6 +23,7 @@ std::size_t Result::pointCount() const {
     for (const auto& c : curves) n += c.points.size();
     if (simulation) n += simulation->sampleCount();
     if (basin) n += basin->computedCount();
+    if (surface) n += surface->vertices.size();
     return n;
 }
 
@@ -47,7 +48,8 @@ std::string Result::summary() const {
         o << ": " << curves.size() << (curves.size() == 1 ? " curve, " : " curves, ");
     else
         o << ": ";
-    o << pointCount() << (simulation ? " samples" : basin ? " cells" : " points");
+    if (surface) o << surface->parameter2_values.size() << " rows, " << surface->fold_curves.size() << " fold/Hopf curves, ";
+    o << pointCount() << (simulation ? " samples" : basin ? " cells" : surface ? " vertices" : " points");
     if (!branches.empty() || !curves.empty()) o << ", " << specialPointCount() << " special points";
     auto stops = [&o](cont::StopReason back, cont::StopReason fwd) {
         o << " (stop: " << (back == cont::StopReason::None ? "-" : cont::toString(back)) << "/"

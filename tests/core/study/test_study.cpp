@@ -189,6 +189,42 @@ TEST(StudyRunner, SimulationFromAStableEquilibriumStaysThere) {
     EXPECT_EQ(runComputation(sim, control).status, ResultStatus::Cancelled);
 }
 
+TEST(StudyRunner, AlflexSurfaceRowAtDeltaE7HasTheBranchsHopfPoint) {
+    Study study;
+    const Computation branch = alflexBranch(study, true);
+    Computation c;
+    c.kind = ComputationKind::Surface;
+    c.model = branch.model;
+    c.system = branch.system;
+    auto& o = c.surface;
+    o.parameter1 = c.system->requireParameterIndex("delta_a");
+    o.parameter2 = c.system->requireParameterIndex("delta_e");
+    o.parameter1_min = -20 / kDegPerRad;
+    o.parameter1_max = 20 / kDegPerRad;
+    for (double de : {3.0, 7.0, 11.0}) o.parameter2_values.push_back(de / kDegPerRad);
+    o.lifted_state = c.system->requireStateIndex("p");
+    o.parameters = c.system->defaultParameters();
+    o.parameters[o.parameter2] = o.parameter2_values.front();
+    o.seeds = {c.system->defaultState()};
+    o.discover = true;
+    const Result r = runComputation(c);
+    ASSERT_EQ(r.status, ResultStatus::Finished) << r.message;
+    ASSERT_TRUE(r.surface);
+    EXPECT_EQ(r.surface->parameter2_values.size(), 3u);
+    EXPECT_FALSE(r.surface->triangles.empty());
+    // Row 1 (delta_e = 7 deg) is the one-parameter run above: its rolling branch has the
+    // Hopf point at delta_a = 2.163 deg.
+    bool found = false;
+    for (std::size_t b = 0; b < r.surface->branches.size(); ++b) {
+        if (r.surface->branch_row[b] != 1) continue;
+        for (const auto& sp : r.surface->branches[b].special_points)
+            found = found || (sp.type == cont::SpecialPointType::HB &&
+                              std::abs(sp.parameters[o.parameter1] * kDegPerRad - 2.163) < 0.01);
+    }
+    EXPECT_TRUE(found);
+    EXPECT_NE(r.summary().find("3 rows"), std::string::npos) << r.summary();
+}
+
 TEST(Study, IdsStayStableAndModelsAreShared) {
     Study study;
     const int a = study.add(alflexBranch(study, false));

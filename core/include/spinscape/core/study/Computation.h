@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "spinscape/core/DynamicalSystem.h"
+#include "spinscape/core/analysis/SurfaceBuilder.h"
 #include "spinscape/core/continuation/ContinuationOptions.h"
 #include "spinscape/core/continuation/ContinuationProblem.h"
 #include "spinscape/core/continuation/Curve.h"
@@ -22,6 +23,7 @@ enum class ComputationKind {
     Curve,         ///< two-parameter fold or Hopf curve from an LP/HB
     Simulation,    ///< time history from an initial state under a control schedule
     Basin,         ///< basins of attraction over a 2-D slice
+    Surface,       ///< equilibrium surface over two parameters, with its fold/Hopf curves
 };
 std::string_view toString(ComputationKind kind);
 
@@ -81,6 +83,7 @@ struct Computation {
     SimulationSpec simulation;
     BasinJob basin;
     int basin_threads = 1;
+    analysis::SurfaceOptions surface;
     Provenance provenance;
 
     /// Checks the problem of its kind (InputError naming the field), without computing.

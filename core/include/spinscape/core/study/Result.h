@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "spinscape/core/analysis/EquilibriumSurface.h"
 #include "spinscape/core/continuation/Branch.h"
 #include "spinscape/core/continuation/Curve.h"
 #include "spinscape/core/simulation/Basin.h"
@@ -26,6 +27,7 @@ struct Result {
     std::vector<continuation::Curve> curves;
     std::optional<SimulationResult> simulation;
     std::optional<BasinResult> basin;
+    std::optional<analysis::EquilibriumSurface> surface;
     std::string message;  ///< why it failed, or what was done to the start
     double progress = 0.0;  ///< 0..1 where known (basins), else 0
     double seconds = 0.0;   ///< wall time of the run

@@ -45,6 +45,9 @@ struct AttitudeHistory {
     render::Attitude at(double time) const;  ///< nearest sample
 };
 AttitudeHistory attitudeHistory(const core::CsvTable& table);
+/// An equilibrium-surface JSON (core::analysis::surfaceJson, as `spinscape map` writes it) as
+/// scene data; `at` names the source in errors.
+render::SurfaceSceneData surfaceData(const nlohmann::json& doc, const std::string& at);
 /// An equilibrium-surface JSON written by `spinscape map`, as scene data.
 render::SurfaceSceneData readSurfaceFile(const std::filesystem::path& path);
 

@@ -117,8 +117,6 @@ Files drawAttitudeFrames(const core::Session& session, const core::SessionFigure
     return files;
 }
 
-namespace {
-
 render::SurfaceSceneData surfaceData(const json& doc, const std::string& at) {
     try {
         render::SurfaceSceneData data;
@@ -151,7 +149,6 @@ render::SurfaceSceneData surfaceData(const json& doc, const std::string& at) {
     }
 }
 
-}  // namespace
 
 render::SurfaceSceneData readSurfaceFile(const fs::path& source) {
     std::ifstream in(source);

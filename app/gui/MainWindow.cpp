@@ -8,17 +8,38 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMetaMethod>
+#include <QPushButton>
+#include <QShortcut>
 #include <QStatusBar>
 #include <QTreeWidget>
 #include <cmath>
 #include <exception>
 #include <numbers>
 
+#include "gui/AircraftPose.h"
+#include "gui/BasinPanel.h"
+#include "gui/BranchPlotDock.h"
+#include "gui/ContinuationPanel.h"
+#include "gui/InspectorDock.h"
+#include "gui/ModelBrowserDock.h"
+#include "gui/Selection.h"
+#include "gui/SimulationPanel.h"
+#include "gui/SurfacePanel.h"
+#include "gui/StudyController.h"
+#include "gui/StudyTreeDock.h"
+#include "gui/TimePlotDock.h"
 #include "gui/ViewControlsPanel.h"
+#include "figures/Figures.h"
+#include "spinscape/core/analysis/SurfaceIO.h"
+#include "spinscape/core/continuation/Continuation.h"
+#include "spinscape/render/SurfaceScene.h"
 #include "spinscape/render/Png.h"
 #include "spinscape/widgets/RenderView.h"
 
 namespace spinscape::app {
+
+namespace cont = core::continuation;
+namespace study = core::study;
 
 namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
@@ -27,51 +48,98 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       mesh_(render::loadObjMesh(render::AircraftSceneOptions::defaultAircraftMeshPath())),
+      study_(new StudyController(this)),
+      selection_(new Selection(this)),
       view_(new widgets::RenderView(this)),
       plot_(new widgets::PlotPanel(this)),
       controls_(new ViewControlsPanel(this)),
       session_tree_(new QTreeWidget(this)),
-      frame_label_(new QLabel(this)) {
+      frame_label_(new QLabel(this)),
+      run_label_(new QLabel(this)),
+      cancel_(new QPushButton(tr("Cancel run"), this)) {
     setWindowTitle(tr("Spinscape"));
     setCentralWidget(view_);
     createDocks();
     createMenus();
+    wireStudy();
+    statusBar()->addPermanentWidget(run_label_);
+    statusBar()->addPermanentWidget(cancel_);
     statusBar()->addPermanentWidget(frame_label_);
+    cancel_->setEnabled(false);
     connect(view_, &widgets::RenderView::frameRendered, this, &MainWindow::updateStatus);
     connect(view_, &widgets::RenderView::renderFailed, this,
             [this](const QString& m) { statusBar()->showMessage(tr("Render failed: %1").arg(m)); });
     connect(controls_, &ViewControlsPanel::attitudeChanged, this, &MainWindow::rebuildScene);
     connect(controls_, &ViewControlsPanel::layersToggled, this, &MainWindow::rebuildScene);
     connect(controls_, &ViewControlsPanel::viewPresetChosen, this, &MainWindow::applyViewPreset);
-    showExampleData();
-    resize(1280, 800);
-    statusBar()->showMessage(tr("Built-in example: roll response. Drag to orbit, shift-drag to "
-                                "pan, wheel to zoom; click the plot to set the bank angle."));
+    controls_->setAttitudeDegrees(30.0, 10.0, 0.0);
+    rebuildScene();
+    applyViewPreset(render::ViewPreset::ThreeQuarter);
+    resize(1400, 900);
+    statusBar()->showMessage(tr("Choose a model, a free parameter and its range in the Continuation panel, "
+                                "then Run; click a point of the branch to inspect it."));
+}
+
+// The docks go first: they hold references to the study controller and the selection,
+// which QObject would otherwise delete before them (children die in creation order).
+MainWindow::~MainWindow() {
+    for (QDockWidget* d : docks_) delete d;
+}
+
+QDockWidget* MainWindow::dock(const QString& title, const char* name, QWidget* content, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(QString::fromLatin1(name));  // for saveState/restoreState
+    d->setWidget(content);
+    addDockWidget(area, d);
+    docks_.push_back(d);
+    return d;
 }
 
 void MainWindow::createDocks() {
-    auto dock = [this](const QString& title, const char* name, QWidget* content,
-                       Qt::DockWidgetArea area) {
-        auto* d = new QDockWidget(title, this);
-        d->setObjectName(QString::fromLatin1(name));  // for saveState/restoreState
-        d->setWidget(content);
-        addDockWidget(area, d);
-        return d;
-    };
+    models_ = new ModelBrowserDock(this);
+    tree_ = new StudyTreeDock(*study_, *selection_, this);
+    continuation_ = new ContinuationPanel(*study_, *selection_, this);
+    simulation_ = new SimulationPanel(*study_, this);
+    basin_ = new BasinPanel(*study_, this);
+    surface_ = new SurfacePanel(*study_, *continuation_, this);
+    inspector_ = new InspectorDock(*study_, *selection_, this);
+    branches_ = new BranchPlotDock(*study_, *selection_, this);
+    time_plot_ = new TimePlotDock(*study_, this);
     session_tree_->setHeaderLabels({tr("Item"), tr("Details")});
-    auto* root = new QTreeWidgetItem(session_tree_, {tr("Example session"), tr("built-in")});
-    new QTreeWidgetItem(root, {tr("Aircraft"), tr("low-poly fighter mesh")});
-    new QTreeWidgetItem(root, {tr("Branches"), tr("none yet (continuation runs appear here)")});
-    new QTreeWidgetItem(root, {tr("Simulations"), tr("roll response (closed form)")});
-    root->setExpanded(true);
-    session_dock_ = dock(tr("Session / Branches"), "sessionDock", session_tree_, Qt::LeftDockWidgetArea);
-    controls_dock_ = dock(tr("View"), "viewDock", controls_, Qt::LeftDockWidgetArea);
-    plot_dock_ = dock(tr("Plot"), "plotDock", plot_, Qt::BottomDockWidgetArea);
-    resizeDocks({plot_dock_}, {260}, Qt::Vertical);  // room for axis labels with units
+
+    auto* study_dock = dock(tr("Study"), "studyDock", tree_, Qt::LeftDockWidgetArea);
+    auto* models_dock = dock(tr("Models"), "modelsDock", models_, Qt::LeftDockWidgetArea);
+    session_dock_ = dock(tr("Session"), "sessionDock", session_tree_, Qt::LeftDockWidgetArea);
+    auto* view_dock = dock(tr("View"), "viewDock", controls_, Qt::LeftDockWidgetArea);
+    tabifyDockWidget(study_dock, models_dock);
+    tabifyDockWidget(models_dock, session_dock_);
+    tabifyDockWidget(session_dock_, view_dock);
+    study_dock->raise();
+    // Compute panels tabbed above the inspector (split first, then tabify onto the top one).
+    continuation_dock_ = dock(tr("Continuation"), "continuationDock", continuation_, Qt::RightDockWidgetArea);
+    auto* inspector_dock = dock(tr("Inspector"), "inspectorDock", inspector_, Qt::RightDockWidgetArea);
+    splitDockWidget(continuation_dock_, inspector_dock, Qt::Vertical);
+    auto* surface_dock = dock(tr("Surface"), "surfaceDock", surface_, Qt::RightDockWidgetArea);
+    simulation_dock_ = dock(tr("Simulation"), "simulationDock", simulation_, Qt::RightDockWidgetArea);
+    auto* basin_dock = dock(tr("Basin"), "basinDock", basin_, Qt::RightDockWidgetArea);
+    tabifyDockWidget(continuation_dock_, surface_dock);
+    tabifyDockWidget(surface_dock, simulation_dock_);
+    tabifyDockWidget(simulation_dock_, basin_dock);
+    continuation_dock_->raise();
+    branches_dock_ = dock(tr("Branches"), "branchesDock", branches_, Qt::BottomDockWidgetArea);
+    time_dock_ = dock(tr("Time history"), "timeDock", time_plot_, Qt::BottomDockWidgetArea);
+    plot_dock_ = dock(tr("Session plot"), "plotDock", plot_, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(branches_dock_, time_dock_);
+    tabifyDockWidget(time_dock_, plot_dock_);
+    branches_dock_->raise();
+    resizeDocks({branches_dock_}, {330}, Qt::Vertical);  // room for axis labels with units
+    resizeDocks({continuation_dock_}, {430}, Qt::Horizontal);
+    resizeDocks({study_dock}, {300}, Qt::Horizontal);
 }
 
 void MainWindow::createMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("Open &model..."), this, &MainWindow::openModel);
     file->addAction(tr("&Open session..."), QKeySequence::Open, this, &MainWindow::openSession);
     file->addAction(tr("Save session &as..."), QKeySequence::SaveAs, this, &MainWindow::saveSession);
     file->addAction(tr("&Export image..."), this, &MainWindow::exportImage);
@@ -82,8 +150,13 @@ void MainWindow::createMenus() {
     view->addAction(tr("&Rear camera"), this, [this] { applyViewPreset(render::ViewPreset::Rear); });
     view->addAction(tr("&Three-quarter camera"), this,
                     [this] { applyViewPreset(render::ViewPreset::ThreeQuarter); });
+    view->addAction(tr("Show the &aircraft"), this, [this] {
+        showing_surface_ = false;
+        rebuildScene();
+        applyViewPreset(render::ViewPreset::ThreeQuarter);
+    });
     view->addSeparator();
-    for (QDockWidget* d : {session_dock_, controls_dock_, plot_dock_}) view->addAction(d->toggleViewAction());
+    for (QDockWidget* d : docks_) view->addAction(d->toggleViewAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About Spinscape"), this, [this] {
@@ -95,6 +168,128 @@ void MainWindow::createMenus() {
     });
 }
 
+void MainWindow::wireStudy() {
+    connect(continuation_, &ContinuationPanel::modelChanged, branches_, &BranchPlotDock::showModel);
+    branches_->showModel(continuation_->model());
+    connect(models_, &ModelBrowserDock::modelChosen, this, [this](const QString& m) {
+        continuation_->addModel(m);
+        continuation_dock_->raise();
+    });
+    auto say = [this](const QString& m) { statusBar()->showMessage(m, 8000); };
+    connect(continuation_, &ContinuationPanel::message, this, say);
+    connect(inspector_, &InspectorDock::message, this, say);
+    connect(inspector_, &InspectorDock::continueFrom, this, [this](const PointRef& ref) {
+        continuation_->startFrom(ref);
+        continuation_dock_->raise();
+    });
+    connect(inspector_, &InspectorDock::simulateFrom, this, [this](const PointRef& ref) {
+        simulation_->startFrom(ref);
+        basin_->startFrom(ref);
+        simulation_dock_->raise();
+    });
+    connect(inspector_, &InspectorDock::followCurve, this, &MainWindow::followCurve);
+    connect(inspector_, &InspectorDock::switchBranch, this, &MainWindow::switchBranch);
+    connect(simulation_, &SimulationPanel::submitted, this, [this] { time_dock_->raise(); });
+    connect(time_plot_, &TimePlotDock::attitudeAt, this, [this](const render::Attitude& a, double t) {
+        setAttitude(a);
+        statusBar()->showMessage(tr("t = %1 s: phi %2, theta %3, psi %4 deg").arg(t, 0, 'f', 2)
+                                     .arg(a.phi_rad / kDegToRad, 0, 'f', 1).arg(a.theta_rad / kDegToRad, 0, 'f', 1)
+                                     .arg(a.psi_rad / kDegToRad, 0, 'f', 1), 8000);
+    });
+    connect(selection_, &Selection::changed, this, &MainWindow::onSelectionChanged);
+    connect(study_, &StudyController::runFinished, this, [this](int id) {
+        const auto* c = study_->study().find(id);
+        if (c && c->kind == study::ComputationKind::Surface) showSurface(id);
+    });
+    connect(cancel_, &QPushButton::clicked, study_, &StudyController::cancelCurrent);
+    for (auto signal : {&StudyController::runStarted, &StudyController::runFinished, &StudyController::resultChanged})
+        connect(study_, signal, this, &MainWindow::updateRunStatus);
+    // Arrow keys step along the branch, Page Up/Down through its special points.
+    auto step = [this](QKeySequence key, auto fn) {
+        auto* s = new QShortcut(key, branches_);
+        s->setContext(Qt::WidgetWithChildrenShortcut);
+        connect(s, &QShortcut::activated, this, fn);
+    };
+    step(QKeySequence(Qt::Key_Right), [this] { selection_->set(steppedPoint(study_->study(), selection_->current(), 1)); });
+    step(QKeySequence(Qt::Key_Left), [this] { selection_->set(steppedPoint(study_->study(), selection_->current(), -1)); });
+    step(QKeySequence(Qt::Key_PageDown), [this] { selection_->set(steppedSpecialPoint(study_->study(), selection_->current(), 1)); });
+    step(QKeySequence(Qt::Key_PageUp), [this] { selection_->set(steppedSpecialPoint(study_->study(), selection_->current(), -1)); });
+}
+
+void MainWindow::updateRunStatus() {
+    const int id = study_->runningId();
+    const int queued = study_->queuedCount();
+    cancel_->setEnabled(id >= 0);
+    if (id < 0) {
+        run_label_->setText(queued ? tr("%1 queued").arg(queued) : tr("idle"));
+        return;
+    }
+    const auto* c = study_->study().find(id);
+    const auto& r = study_->study().result(id);
+    QString text = tr("running #%1 %2: %3 points").arg(id).arg(c ? QString::fromStdString(c->name) : QString()).arg(r.pointCount());
+    if (queued) text += tr(" (+%1 queued)").arg(queued);
+    run_label_->setText(text);
+}
+
+void MainWindow::onSelectionChanged() {
+    const auto v = resolvePoint(study_->study(), selection_->current());
+    if (!v) return;
+    showing_surface_ = false;
+    setAttitude(attitudeOfState(*v->system, v->state));
+}
+
+void MainWindow::showSurface(int id) {
+    const auto& r = study_->study().result(id);
+    if (!r.surface) return;
+    try {
+        const auto data = figures::surfaceData(core::analysis::surfaceJson(*study_->study().find(id)->system, *r.surface),
+                                               "surface #" + std::to_string(id));
+        showing_surface_ = true;
+        view_->setScene(render::makeSurfaceScene(data));
+        view_->setCamera(render::cameraForSurface());
+    } catch (const std::exception& e) {
+        statusBar()->showMessage(tr("Surface: %1").arg(QString::fromUtf8(e.what())), 10000);
+    }
+}
+
+void MainWindow::followCurve(const PointRef& ref, int second_parameter, double min_display, double max_display) {
+    const auto v = resolvePoint(study_->study(), ref);
+    const auto* from = study_->study().find(ref.computation);
+    if (!v || !from || !v->special || !v->branch) return;
+    try {
+        study::Computation c;
+        c.kind = study::ComputationKind::Curve;
+        c.model = from->model;
+        c.system = from->system;
+        c.options = from->options;
+        c.curve.problem = cont::curveProblemFrom(*v->branch, c.system, *v->special, second_parameter);
+        const auto& second = c.system->parameters()[static_cast<std::size_t>(second_parameter)];
+        c.curve.problem.parameter_min = {v->branch->parameter_min, second.fromDisplay(min_display)};
+        c.curve.problem.parameter_max = {v->branch->parameter_max, second.fromDisplay(max_display)};
+        const std::string label(cont::label(v->special->type));
+        const auto& first = c.system->parameters()[static_cast<std::size_t>(v->branch->free_parameter)];
+        c.name = (label == "LP" ? "fold curve in (" : "Hopf curve in (") + first.name + ", " + second.name + ")";
+        c.provenance = {ref.computation, ref.branch, ref.point, ref.special, label};
+        study_->submit(c);
+    } catch (const std::exception& e) {
+        statusBar()->showMessage(tr("Follow in 2 parameters: %1").arg(QString::fromUtf8(e.what())), 10000);
+    }
+}
+
+void MainWindow::switchBranch(const PointRef& ref) {
+    const auto v = resolvePoint(study_->study(), ref);
+    const auto* from = study_->study().find(ref.computation);
+    if (!v || !from || !v->special || !v->branch || from->kind != study::ComputationKind::Continuation) return;
+    study::Computation c = *from;
+    c.id = -1;
+    c.name = "branches switched at BP " + std::to_string(ref.special + 1);
+    c.continuation.problem = cont::restartProblem(from->continuation.problem, *v->special);
+    c.continuation.discover = false;
+    c.continuation.switch_at_branch_points = true;
+    c.provenance = {ref.computation, ref.branch, ref.point, ref.special, "BP"};
+    study_->submit(c);
+}
+
 void MainWindow::showSeries(const QString& title, const QString& x_label, const QString& y_label,
                             const std::vector<widgets::PlotSeries>& series) {
     plot_->clear();
@@ -103,24 +298,7 @@ void MainWindow::showSeries(const QString& title, const QString& x_label, const 
     for (const auto& s : series) plot_->addSeries(s);
 }
 
-void MainWindow::showExampleData() {
-    // tau = 0.5 s and a 60 deg/s steady rate: typical fighter roll-mode figures.
-    example_ = computeRollResponse(0.5, 60.0, 3.0, 121);
-    widgets::PlotSeries phi{tr("phi (bank angle)"), example_.t_s, example_.phi_deg, QColor(31, 119, 180)};
-    widgets::PlotSeries p{tr("p (roll rate) [deg/s]"), example_.t_s, example_.p_deg_s, QColor(214, 39, 40)};
-    p.dashed = true;
-    showSeries(tr("Roll response to a step aileron (tau = %1 s)").arg(example_.tau_s),
-               tr("t [s]"), tr("phi [deg], p [deg/s]"), {phi, p});
-    connect(plot_, &widgets::PlotPanel::clicked, this, [this](double t, double) {
-        const double phi_deg = std::remainder(example_.phiAt(t), 360.0);
-        controls_->setAttitudeDegrees(phi_deg, 10.0, 0.0);
-        rebuildScene();
-        statusBar()->showMessage(tr("t = %1 s: phi = %2 deg").arg(t, 0, 'f', 2).arg(phi_deg, 0, 'f', 1));
-    });
-    controls_->setAttitudeDegrees(std::remainder(example_.phiAt(0.8), 360.0), 10.0, 0.0);
-    rebuildScene();
-    applyViewPreset(render::ViewPreset::ThreeQuarter);
-}
+void MainWindow::raiseSessionPlot() { plot_dock_->raise(); }
 
 void MainWindow::setAttitude(const render::Attitude& a) {
     controls_->setAttitudeDegrees(a.phi_rad / kDegToRad, a.theta_rad / kDegToRad, a.psi_rad / kDegToRad);
@@ -150,6 +328,18 @@ void MainWindow::exportImage() {
     } catch (const std::exception& e) {
         QMessageBox::warning(this, tr("Export image"), QString::fromUtf8(e.what()));
     }
+}
+
+void MainWindow::openModel() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open model"), {},
+                                                      tr("Spinscape models (*.json);;All files (*)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (!models_->addModelFile(path, &error)) {
+        QMessageBox::warning(this, tr("Open model"), error);
+        return;
+    }
+    continuation_->addModel(path);
 }
 
 void MainWindow::openSession() {

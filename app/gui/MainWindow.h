@@ -1,26 +1,29 @@
 #pragma once
-// The workstation window. It wires panels together and owns no numerical logic (house
-// style: "a main window wires panels; panels own their logic").
+// The workstation window. It wires docks together and owns no numerical logic (house style:
+// "a main window wires panels; panels own their logic").
 //
-//   central widget   3-D view (widgets::RenderView) of the aircraft scene
-//   dock "Plot"      widgets::PlotPanel; showSeries() puts any data on it
-//   dock "View"      attitude and camera controls
-//   dock "Session"   placeholder tree for session items / branches (later issues fill it)
-//
-// Hooks for later issues: plotPanel()/showSeries() for branch diagrams, renderView()->scene()
-// plus setScene() for extra layers (surfaces, trails), sessionTree() for the session's
-// items, and the openSessionRequested/saveSessionRequested signals for session files.
+//   central widget     3-D view (widgets::RenderView): the aircraft at the selected point
+//   dock "Models"      built-in models and opened model files (ModelBrowserDock)
+//   dock "Study"       provenance tree of the study (StudyTreeDock)
+//   dock "Session"     the session file's runs and figures (SessionController fills it)
+//   docks "Continuation", "Surface", "Simulation", "Basin": compute panels
+//   dock "Inspector"   the selected point (InspectorDock)
+//   dock "Branches"    branch diagrams of the study (BranchPlotDock)
+//   dock "Time"        time histories of the study's simulations (TimePlotDock)
+//   dock "Plot"        session figures (widgets::PlotPanel; showSeries)
+//   dock "View"        attitude and camera controls
+// One Selection is shared by every view; one StudyController runs the computations.
 
 #include <QMainWindow>
 #include <vector>
 
-#include "gui/ExampleSeries.h"
 #include "spinscape/render/AircraftScene.h"
 #include "spinscape/render/TriangleMesh.h"
 #include "spinscape/widgets/PlotPanel.h"
 
 class QDockWidget;
 class QLabel;
+class QPushButton;
 class QTreeWidget;
 
 namespace spinscape::widgets {
@@ -29,6 +32,18 @@ class RenderView;
 
 namespace spinscape::app {
 
+class BasinPanel;
+class BranchPlotDock;
+class ContinuationPanel;
+class InspectorDock;
+class ModelBrowserDock;
+class Selection;
+class SimulationPanel;
+class SurfacePanel;
+class StudyController;
+class StudyTreeDock;
+class TimePlotDock;
+struct PointRef;
 class ViewControlsPanel;
 
 class MainWindow : public QMainWindow {
@@ -36,20 +51,38 @@ class MainWindow : public QMainWindow {
 public:
     /// Loads the aircraft mesh; throws core::InputError if the resource file is unreadable.
     explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
 
     widgets::RenderView* renderView() { return view_; }
     widgets::PlotPanel* plotPanel() { return plot_; }
     QTreeWidget* sessionTree() { return session_tree_; }
     QDockWidget* sessionDock() { return session_dock_; }
+    StudyController& studyController() { return *study_; }
+    Selection& selection() { return *selection_; }
+    ContinuationPanel* continuationPanel() { return continuation_; }
+    SimulationPanel* simulationPanel() { return simulation_; }
+    BasinPanel* basinPanel() { return basin_; }
+    SurfacePanel* surfacePanel() { return surface_; }
+    /// The 3-D view shows a surface result (true) or the aircraft (false).
+    bool showingSurface() const { return showing_surface_; }
+    InspectorDock* inspector() { return inspector_; }
+    BranchPlotDock* branchPlot() { return branches_; }
+    TimePlotDock* timePlot() { return time_plot_; }
+    StudyTreeDock* studyTree() { return tree_; }
+    ModelBrowserDock* modelBrowser() { return models_; }
+    QPushButton* cancelButton() { return cancel_; }
+    ViewControlsPanel* viewControls() { return controls_; }
 
-    /// Replaces the plot's contents (display units; labels carry units, e.g. "t [s]").
+    /// Replaces the session plot's contents (display units; labels carry units).
     void showSeries(const QString& title, const QString& x_label, const QString& y_label,
                     const std::vector<widgets::PlotSeries>& series);
+    /// Brings the session plot dock to the front (a session figure is being shown).
+    void raiseSessionPlot();
     /// Puts the aircraft at an attitude (radians) and re-renders.
     void setAttitude(const render::Attitude& attitude);
 
 signals:
-    /// File > Open session... chose a file; the session layer (later issue) loads it.
+    /// File > Open session... chose a file; the session layer loads it.
     void openSessionRequested(const QString& path);
     /// File > Save session as... chose a file.
     void saveSessionRequested(const QString& path);
@@ -57,24 +90,48 @@ signals:
 private:
     void createMenus();
     void createDocks();
-    void showExampleData();
+    void wireStudy();
     void rebuildScene();
     void applyViewPreset(render::ViewPreset preset);
     void exportImage();
     void openSession();
+    void openModel();
     void saveSession();
     void updateStatus(int width, int height, double ms);
+    void updateRunStatus();
+    void onSelectionChanged();
+    void showSurface(int id);
+    void followCurve(const PointRef& ref, int second_parameter, double min_display, double max_display);
+    void switchBranch(const PointRef& ref);
+    QDockWidget* dock(const QString& title, const char* name, QWidget* content, Qt::DockWidgetArea area);
 
     render::TriangleMesh mesh_;
+    StudyController* study_;
+    Selection* selection_;
     widgets::RenderView* view_;
     widgets::PlotPanel* plot_;
     ViewControlsPanel* controls_;
     QTreeWidget* session_tree_;
-    QDockWidget* plot_dock_;
-    QDockWidget* controls_dock_;
-    QDockWidget* session_dock_;
+    ModelBrowserDock* models_ = nullptr;
+    StudyTreeDock* tree_ = nullptr;
+    ContinuationPanel* continuation_ = nullptr;
+    SimulationPanel* simulation_ = nullptr;
+    BasinPanel* basin_ = nullptr;
+    SurfacePanel* surface_ = nullptr;
+    bool showing_surface_ = false;
+    InspectorDock* inspector_ = nullptr;
+    BranchPlotDock* branches_ = nullptr;
+    TimePlotDock* time_plot_ = nullptr;
+    std::vector<QDockWidget*> docks_;
+    QDockWidget* session_dock_ = nullptr;
+    QDockWidget* continuation_dock_ = nullptr;
+    QDockWidget* simulation_dock_ = nullptr;
+    QDockWidget* branches_dock_ = nullptr;
+    QDockWidget* time_dock_ = nullptr;
+    QDockWidget* plot_dock_ = nullptr;
     QLabel* frame_label_;
-    RollResponse example_;
+    QLabel* run_label_;
+    QPushButton* cancel_;
 };
 
 }  // namespace spinscape::app

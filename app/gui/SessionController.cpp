@@ -163,6 +163,8 @@ void SessionController::showFigure(QTreeWidgetItem* item) {
 void SessionController::showFigure(const core::SessionFigure& figure) {
     try {
         const auto output = [&] { return figures::runOutput(session_, figures::runOf(figure), "output", output_dir_, figures::where(figure)); };
+        if (figure.type == "branch-plot" || figure.type == "time-plot" || figure.type == "basin-map")
+            window_.raiseSessionPlot();
         if (figure.type == "branch-plot") {
             figures::plotBranches(*window_.plotPanel(), core::readCsv(output()), figures::stringField(figure, "x"),
                                   figures::stringField(figure, "y"), figures::stringField(figure, "title"));

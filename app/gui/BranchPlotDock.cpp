@@ -1,0 +1,304 @@
+#include "gui/BranchPlotDock.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+#include <map>
+#include <qcustomplot.h>
+#include <set>
+
+#include "gui/StudyController.h"
+
+namespace spinscape::app {
+
+namespace cont = core::continuation;
+namespace study = core::study;
+using widgets::Marker;
+
+namespace {
+
+enum class Style { Stable, RealUnstable, OscillatoryUnstable };
+
+// BACTM ch. VI-B labels: any U is a real unstable eigenvalue; only L means only complex pairs.
+Style styleOf(const std::string& label) {
+    if (label.empty() || label == "S") return Style::Stable;
+    return label.find('U') != std::string::npos ? Style::RealUnstable : Style::OscillatoryUnstable;
+}
+
+QColor colorOf(Style s) {
+    switch (s) {
+        case Style::Stable: return QColor(25, 140, 60);
+        case Style::RealUnstable: return QColor(200, 40, 35);
+        case Style::OscillatoryUnstable: return QColor(230, 130, 10);
+    }
+    return Qt::black;
+}
+
+Qt::PenStyle penOf(Style s) {
+    switch (s) {
+        case Style::Stable: return Qt::SolidLine;
+        case Style::RealUnstable: return Qt::DashLine;
+        case Style::OscillatoryUnstable: return Qt::DashDotLine;
+    }
+    return Qt::SolidLine;
+}
+
+struct MarkerStyle {
+    Marker marker;
+    QColor color;
+};
+
+MarkerStyle markerOf(cont::SpecialPointType t) {
+    using T = cont::SpecialPointType;
+    switch (t) {
+        case T::LP: return {Marker::Square, QColor(0, 0, 0)};
+        case T::HB: return {Marker::Circle, QColor(30, 60, 200)};
+        case T::BP: return {Marker::Triangle, QColor(150, 0, 150)};
+        case T::CP: return {Marker::Diamond, QColor(0, 120, 120)};
+        case T::BT: return {Marker::Star, QColor(120, 60, 0)};
+        case T::GH: return {Marker::Cross, QColor(200, 0, 90)};
+        case T::ZH: return {Marker::Plus, QColor(90, 90, 0)};
+        case T::EP: return {Marker::None, Qt::black};
+    }
+    return {Marker::None, Qt::black};
+}
+
+QString styleName(Style s) {
+    switch (s) {
+        case Style::Stable: return QObject::tr("stable (S)");
+        case Style::RealUnstable: return QObject::tr("real-unstable (U)");
+        case Style::OscillatoryUnstable: return QObject::tr("oscillatory-unstable (L)");
+    }
+    return {};
+}
+
+}  // namespace
+
+BranchPlotDock::BranchPlotDock(StudyController& controller, Selection& selection, QWidget* parent)
+    : QWidget(parent),
+      controller_(controller),
+      selection_(selection),
+      panel_(new widgets::PlotPanel(this)),
+      x_box_(new QComboBox(this)),
+      y_box_(new QComboBox(this)) {
+    setFocusPolicy(Qt::StrongFocus);  // a click on the plot focuses the dock: arrow keys step
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    auto* bar = new QHBoxLayout;
+    auto* reset = new QPushButton(tr("Reset view"), this);
+    x_box_->setObjectName(QStringLiteral("xAxis"));
+    y_box_->setObjectName(QStringLiteral("yAxis"));
+    bar->addWidget(new QLabel(tr("x:"), this));
+    bar->addWidget(x_box_, 1);
+    bar->addWidget(new QLabel(tr("y:"), this));
+    bar->addWidget(y_box_, 1);
+    bar->addWidget(reset);
+    layout->addLayout(bar);
+    layout->addWidget(panel_, 1);
+    connect(reset, &QPushButton::clicked, this, [this] {
+        user_moved_ = false;
+        panel_->resetView();
+        panel_->replot();
+    });
+    // New points rescale the plot until the user zooms or pans; then the view stays put.
+    connect(panel_->plot(), &QCustomPlot::mouseWheel, this, [this] { user_moved_ = true; });
+    connect(panel_->plot(), &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
+        if (e->buttons() != Qt::NoButton) user_moved_ = true;
+    });
+    for (auto* box : {x_box_, y_box_})
+        connect(box, &QComboBox::activated, this, [this] { redraw(true); });
+    connect(panel_, &widgets::PlotPanel::pointPicked, this, &BranchPlotDock::onPicked);
+    connect(&selection_, &Selection::changed, this, &BranchPlotDock::updateHighlight);
+    connect(&controller_, &StudyController::resultChanged, this, [this](int id) {
+        const auto* c = controller_.study().find(id);
+        if (!c || !system_ || !(c->model == model_)) return;
+        if (c->kind == study::ComputationKind::Continuation || c->kind == study::ComputationKind::Curve)
+            redraw(false);
+    });
+}
+
+void BranchPlotDock::showModel(const study::ModelRef& model) {
+    if (system_ && model == model_) return;
+    model_ = model;
+    system_ = controller_.study().model(model);
+    fillAxisLists();
+    user_moved_ = false;
+    redraw(true);
+}
+
+void BranchPlotDock::fillAxisLists() {
+    for (auto* box : {x_box_, y_box_}) {
+        box->clear();
+        auto add = [box](const std::vector<core::Variable>& vars, char kind) {
+            for (std::size_t i = 0; i < vars.size(); ++i)
+                box->addItem(QString::fromStdString(vars[i].name + " [" + vars[i].display_unit + "]"),
+                             QString(QChar(kind)) + QString::number(i));
+        };
+        add(system_->parameters(), 'p');
+        add(system_->states(), 'x');
+        add(system_->outputs(), 'y');
+    }
+    y_box_->setCurrentIndex(static_cast<int>(system_->parameters().size()));
+}
+
+bool BranchPlotDock::setAxes(const std::string& x_name, const std::string& y_name) {
+    auto choose = [](QComboBox* box, const std::string& name) {
+        for (int i = 0; i < box->count(); ++i)
+            if (box->itemText(i).startsWith(QString::fromStdString(name + " ["))) {
+                box->setCurrentIndex(i);
+                return true;
+            }
+        return false;
+    };
+    const bool ok = choose(x_box_, x_name) && choose(y_box_, y_name);
+    redraw(true);
+    return ok;
+}
+
+BranchPlotDock::Axis BranchPlotDock::axis(const QComboBox* box) const {
+    const QString data = box->currentData().toString();
+    if (data.isEmpty()) return {};
+    return {data[0].toLatin1(), data.mid(1).toInt()};
+}
+
+double BranchPlotDock::valueOf(const Axis& a, const core::Vector& x, const core::Vector& p) const {
+    switch (a.kind) {
+        case 'x': return system_->states()[static_cast<std::size_t>(a.index)].toDisplay(x[a.index]);
+        case 'y': {
+            core::Vector y(static_cast<Eigen::Index>(system_->outputs().size()));
+            system_->evaluateOutputs(x, p, y);
+            return system_->outputs()[static_cast<std::size_t>(a.index)].toDisplay(y[a.index]);
+        }
+        default: return system_->parameters()[static_cast<std::size_t>(a.index)].toDisplay(p[a.index]);
+    }
+}
+
+// One series per stretch of equal stability style (sharing the boundary point, so the line
+// stays continuous), then one marker per special point.
+void BranchPlotDock::addRun(int computation, int branch, bool curve, std::vector<widgets::PlotSeries>& out) {
+    const study::Result& r = controller_.study().result(computation);
+    const Axis ax = axis(x_box_), ay = axis(y_box_);
+    const int line_tag = static_cast<int>(targets_.size());
+    targets_.push_back({computation, branch, curve, false});
+    const int special_tag = static_cast<int>(targets_.size());
+    targets_.push_back({computation, branch, curve, true});
+    const auto b = static_cast<std::size_t>(branch);
+    const std::vector<cont::SpecialPoint>& specials = curve ? r.curves[b].special_points : r.branches[b].special_points;
+    const std::size_t n = curve ? r.curves[b].points.size() : r.branches[b].points.size();
+    widgets::PlotSeries s;
+    std::optional<Style> current;
+    auto flush = [&] {
+        if (s.x.size() >= 1) out.push_back(s);
+        s.x.clear();
+        s.y.clear();
+        s.pick_ids.clear();
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        const core::Vector& x = curve ? r.curves[b].points[i].state : r.branches[b].points[i].state;
+        const core::Vector p = curve ? r.curves[b].parametersAt(i) : r.branches[b].parametersAt(i);
+        const std::string& label = curve ? r.curves[b].points[i].stability.label : r.branches[b].points[i].stability.label;
+        const Style style = curve ? Style::Stable : styleOf(label);
+        const double vx = valueOf(ax, x, p), vy = valueOf(ay, x, p);
+        if (current && *current != style) {
+            const double lx = s.x.back(), ly = s.y.back();
+            const int lid = s.pick_ids.back();
+            flush();
+            s.x.push_back(lx), s.y.push_back(ly), s.pick_ids.push_back(lid);
+        }
+        current = style;
+        s.name = curve ? (r.curves[b].type == cont::CurveType::Fold ? tr("fold curve") : tr("Hopf curve")) : styleName(style);
+        s.color = curve ? (r.curves[b].type == cont::CurveType::Fold ? QColor(0, 0, 0) : QColor(30, 60, 200)) : colorOf(style);
+        s.pen_style = curve ? Qt::SolidLine : penOf(style);
+        s.in_legend = false;
+        s.pick_tag = line_tag;
+        s.x.push_back(vx), s.y.push_back(vy), s.pick_ids.push_back(static_cast<int>(i));
+    }
+    flush();
+    for (std::size_t k = 0; k < specials.size(); ++k) {
+        const auto& sp = specials[k];
+        if (sp.type == cont::SpecialPointType::EP) continue;
+        const MarkerStyle m = markerOf(sp.type);
+        widgets::PlotSeries marker;
+        marker.name = QString::fromLatin1(cont::label(sp.type).data());
+        marker.x = {valueOf(ax, sp.state, sp.parameters)};
+        marker.y = {valueOf(ay, sp.state, sp.parameters)};
+        marker.markers_only = true;
+        marker.marker = m.marker;
+        marker.color = m.color;
+        marker.marker_size = 8;
+        marker.in_legend = false;
+        marker.pick_tag = special_tag;
+        marker.pick_ids = {static_cast<int>(k)};
+        out.push_back(std::move(marker));
+    }
+}
+
+void BranchPlotDock::redraw(bool reset) {
+    if (!system_) return;
+    targets_.clear();
+    std::vector<widgets::PlotSeries> series;
+    std::set<int> styles;
+    std::set<cont::SpecialPointType> types;
+    bool fold_curve = false, hopf_curve = false;
+    for (int id : controller_.study().idsFor(model_)) {
+        const study::Result& r = controller_.study().result(id);
+        for (std::size_t b = 0; b < r.branches.size(); ++b) {
+            addRun(id, static_cast<int>(b), false, series);
+            for (const auto& pt : r.branches[b].points) styles.insert(static_cast<int>(styleOf(pt.stability.label)));
+            for (const auto& sp : r.branches[b].special_points) types.insert(sp.type);
+        }
+        for (std::size_t c = 0; c < r.curves.size(); ++c) {
+            addRun(id, static_cast<int>(c), true, series);
+            (r.curves[c].type == cont::CurveType::Fold ? fold_curve : hopf_curve) = true;
+            for (const auto& sp : r.curves[c].special_points) types.insert(sp.type);
+        }
+    }
+    const bool keep = !reset && user_moved_ && !series.empty();
+    const QCPRange xr = panel_->plot()->xAxis->range(), yr = panel_->plot()->yAxis->range();
+    panel_->clear();
+    panel_->setTitle(QString::fromStdString(model_.label()) + tr(": equilibria"));
+    panel_->setAxisLabels(x_box_->currentText(), y_box_->currentText());
+    // Legend first: it explains line styles and markers, not individual runs.
+    for (int s : styles) panel_->addLegendEntry(styleName(Style(s)), colorOf(Style(s)), penOf(Style(s)));
+    if (fold_curve) panel_->addLegendEntry(tr("fold curve"), QColor(0, 0, 0), Qt::SolidLine);
+    if (hopf_curve) panel_->addLegendEntry(tr("Hopf curve"), QColor(30, 60, 200), Qt::SolidLine);
+    for (auto t : types) {
+        if (t == cont::SpecialPointType::EP) continue;
+        const MarkerStyle m = markerOf(t);
+        panel_->addLegendEntry(QString::fromLatin1(cont::label(t).data()), m.color, Qt::SolidLine, m.marker);
+    }
+    panel_->addSeries(series, keep);
+    if (keep) {
+        panel_->plot()->xAxis->setRange(xr);
+        panel_->plot()->yAxis->setRange(yr);
+    }
+    panel_->plot()->legend->setVisible(!series.empty());
+    updateHighlight();
+}
+
+std::optional<QPointF> BranchPlotDock::plotPosition(const PointRef& ref) const {
+    if (!system_) return std::nullopt;
+    const auto v = resolvePoint(controller_.study(), ref);
+    if (!v || v->system != system_.get()) return std::nullopt;
+    return QPointF(valueOf(axis(x_box_), v->state, v->parameters), valueOf(axis(y_box_), v->state, v->parameters));
+}
+
+void BranchPlotDock::updateHighlight() { panel_->setHighlight(plotPosition(selection_.current())); }
+
+void BranchPlotDock::onPicked(int tag, int id) {
+    if (tag < 0 || tag >= static_cast<int>(targets_.size())) return;
+    const Target& t = targets_[static_cast<std::size_t>(tag)];
+    PointRef ref{t.computation, t.branch, t.curve, id, -1};
+    if (t.special) {
+        const study::Result& r = controller_.study().result(t.computation);
+        const auto& sp = t.curve ? r.curves[static_cast<std::size_t>(t.branch)].special_points[static_cast<std::size_t>(id)]
+                                 : r.branches[static_cast<std::size_t>(t.branch)].special_points[static_cast<std::size_t>(id)];
+        ref.special = id;
+        ref.point = static_cast<int>(sp.bracket_indices[0]);
+    }
+    selection_.set(ref);
+}
+
+}  // namespace spinscape::app

@@ -1,0 +1,65 @@
+#pragma once
+// The branch-diagram dock: every continuation and curve result of the current model in one
+// plot, any state, parameter or derived output on either axis (chosen from lists), line
+// styles by stability (solid S, dashed real-unstable U, dash-dot oscillatory-unstable L),
+// markers by special-point type, a legend explaining both, zoom/pan with a reset. A click
+// selects the nearest computed point in screen distance; the selection is ringed.
+
+#include <QWidget>
+#include <vector>
+
+#include "gui/Selection.h"
+#include "spinscape/widgets/PlotPanel.h"
+
+class QComboBox;
+
+namespace spinscape::app {
+
+class StudyController;
+
+class BranchPlotDock : public QWidget {
+    Q_OBJECT
+public:
+    BranchPlotDock(StudyController& controller, Selection& selection, QWidget* parent = nullptr);
+
+    widgets::PlotPanel* panel() { return panel_; }
+    /// Shows the computations of this model; picks default axes (the free parameter, the
+    /// first state) the first time.
+    void showModel(const core::study::ModelRef& model);
+    /// Axis by variable name ("delta_a", "p", ...); false for an unknown name.
+    bool setAxes(const std::string& x_name, const std::string& y_name);
+    /// Redraws from the study (keeps the zoom unless `reset`).
+    void redraw(bool reset = false);
+    /// Display-unit plot coordinates of a point (for tests and the highlight).
+    std::optional<QPointF> plotPosition(const PointRef& ref) const;
+
+private:
+    struct Target {
+        int computation;
+        int branch;
+        bool curve;
+        bool special;  ///< ids are special-point indices
+    };
+    struct Axis {
+        char kind = 'p';  ///< p parameter, x state, y output
+        int index = 0;
+    };
+    void fillAxisLists();
+    Axis axis(const QComboBox* box) const;
+    double valueOf(const Axis& a, const core::Vector& x, const core::Vector& p) const;
+    void addRun(int computation, int branch, bool curve, std::vector<widgets::PlotSeries>& out);
+    void updateHighlight();
+    void onPicked(int tag, int id);
+
+    StudyController& controller_;
+    Selection& selection_;
+    widgets::PlotPanel* panel_;
+    QComboBox* x_box_;
+    QComboBox* y_box_;
+    core::study::ModelRef model_;
+    std::shared_ptr<const core::DynamicalSystem> system_;
+    std::vector<Target> targets_;
+    bool user_moved_ = false;  ///< zoomed or panned since the last reset
+};
+
+}  // namespace spinscape::app

@@ -31,7 +31,7 @@ public:
         return control_.on_partial &&
                std::chrono::duration<double>(Clock::now() - last_).count() >= control_.partial_interval_s;
     }
-    void send(Result& partial) {
+    void send(Result partial) {  // a copy: the caller's result keeps its own status
         if (!control_.on_partial) return;
         partial.status = ResultStatus::Running;
         control_.on_partial(partial);
@@ -57,7 +57,7 @@ cont::Branch runDirection(const ContinuationSpec& spec, const cont::Continuation
             partial.branches.push_back(done_backward ? cont::joinBranches(*done_backward, it.branch())
                                                      : it.branch());
             partial.branch_origins = {"start"};
-            sender.send(partial);
+            sender.send(std::move(partial));
         }
     }
     return it.takeBranch();
@@ -120,7 +120,7 @@ void runCurve(const Computation& c, const RunControl& control, Result& result) {
         if (sender.due()) {
             Result partial;
             partial.curves.push_back(so_far);
-            sender.send(partial);
+            sender.send(std::move(partial));
         }
         return !cancelled(control);
     };

@@ -58,7 +58,11 @@ TEST(StudyRunner, ContinuationEqualsTheDriverBitForBit) {
 
 TEST(StudyRunner, DiscoveryFindsTheRollingBranchesWithTheirHopfPoints) {
     Study study;
-    const Result r = runComputation(alflexBranch(study, true));
+    RunControl control;
+    int partials = 0;
+    control.on_partial = [&partials](const Result&) { ++partials; };
+    const Result r = runComputation(alflexBranch(study, true), control);
+    EXPECT_GE(partials, 1);
     ASSERT_EQ(r.status, ResultStatus::Finished) << r.message;
     ASSERT_GE(r.branches.size(), 3u);
     ASSERT_EQ(r.branch_origins.size(), r.branches.size());
@@ -74,6 +78,8 @@ TEST(StudyRunner, DiscoveryFindsTheRollingBranchesWithTheirHopfPoints) {
         }
     EXPECT_GE(near_plus, 1);
     EXPECT_GE(near_minus, 1);
+    // The partial result sent before discovery must not leave the final one "running".
+    EXPECT_EQ(r.status, ResultStatus::Finished);
     EXPECT_NE(r.summary().find("branches"), std::string::npos) << r.summary();
 }
 

@@ -56,16 +56,33 @@ set_target_properties(spinscape PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINA
 file(GLOB_RECURSE studio_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/studio/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/figures/*.cpp)
-add_executable(spinscape-studio ${studio_sources} ${drawing_cli_sources})
+list(FILTER studio_sources EXCLUDE REGEX "/studio/StudioMain[.]cpp$")
+# The studio but main() as an object library, so the gui tests and benchmarks construct the
+# real MainWindow from the same objects. Object files (not a static library) keep every
+# command's static RegisterCommand. A program using it links all of SPINSCAPE_STUDIO_OBJECTS
+# (object libraries pass their objects only to direct dependents).
+add_library(spinscape_app OBJECT ${studio_sources} ${drawing_cli_sources})
+target_include_directories(spinscape_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(spinscape_app PUBLIC
+  spinscape_cli spinscape::widgets spinscape::render spinscape::core Qt6::Widgets
+  PRIVATE spinscape_warnings)
+set_target_properties(spinscape_app PROPERTIES AUTOMOC ON)
+set(SPINSCAPE_STUDIO_OBJECTS spinscape_app spinscape_cli spinscape_grid_serial
+    CACHE INTERNAL "object libraries of spinscape-studio but its main()")
+# Programs linking spinscape_app name OSMesa right after the shim: through the object
+# library, Qt6::Widgets' libOpenGL would otherwise come first on the link line (fact 4).
+set(SPINSCAPE_OSMESA_FIRST OSMesa CACHE INTERNAL "libOSMesa ahead of libOpenGL")
+
+add_executable(spinscape-studio studio/StudioMain.cpp)
 # render_glx_shim is compiled into the executable and exported (ENABLE_EXPORTS, i.e.
 # -rdynamic) so VTK's GLEW finds its GLX answers (docs/headless-rendering.md, fact 3).
 # The shim comes first: it carries libOSMesa, which must precede glvnd's libOpenGL (pulled
 # in by Qt and VTK) so GL 1.1 calls bind to OSMesa (fact 4; check with LD_DEBUG=bindings).
 target_link_libraries(spinscape-studio PRIVATE
-  spinscape::render_glx_shim spinscape_cli spinscape_grid_serial spinscape::widgets spinscape::render spinscape::core
-  Qt6::Widgets spinscape_warnings)
+  spinscape::render_glx_shim ${SPINSCAPE_OSMESA_FIRST} ${SPINSCAPE_STUDIO_OBJECTS}
+  spinscape::widgets spinscape::render spinscape::core Qt6::Widgets spinscape_warnings)
 set_target_properties(spinscape-studio PROPERTIES
-  AUTOMOC ON ENABLE_EXPORTS ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${SPINSCAPE_STUDIO_DIR})
+  ENABLE_EXPORTS ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${SPINSCAPE_STUDIO_DIR})
 # `spinscape` is only useful with its other half present.
 add_dependencies(spinscape spinscape-studio)
 

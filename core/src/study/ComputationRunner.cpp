@@ -31,7 +31,7 @@ public:
         return control_.on_partial &&
                std::chrono::duration<double>(Clock::now() - last_).count() >= control_.partial_interval_s;
     }
-    void send(Result& partial) {
+    void send(Result partial) {  // a copy: the caller's result keeps its own status
         if (!control_.on_partial) return;
         partial.status = ResultStatus::Running;
         control_.on_partial(partial);
@@ -57,7 +57,7 @@ cont::Branch runDirection(const ContinuationSpec& spec, const cont::Continuation
             partial.branches.push_back(done_backward ? cont::joinBranches(*done_backward, it.branch())
                                                      : it.branch());
             partial.branch_origins = {"start"};
-            sender.send(partial);
+            sender.send(std::move(partial));
         }
     }
     return it.takeBranch();
@@ -120,7 +120,7 @@ void runCurve(const Computation& c, const RunControl& control, Result& result) {
         if (sender.due()) {
             Result partial;
             partial.curves.push_back(so_far);
-            sender.send(partial);
+            sender.send(std::move(partial));
         }
         return !cancelled(control);
     };
@@ -162,6 +162,16 @@ void runBasinComputation(const Computation& c, const RunControl& control, Result
     if (result.basin->cancelled) result.status = ResultStatus::Cancelled;
 }
 
+void runSurface(const Computation& c, const RunControl& control, Result& result) {
+    std::size_t rows_done = 0;
+    auto progress = [&](std::size_t done, std::size_t) {
+        rows_done = done;
+        return !cancelled(control);
+    };
+    result.surface = analysis::buildEquilibriumSurface(c.system, c.surface, progress);
+    if (cancelled(control) && rows_done < c.surface.parameter2_values.size()) result.status = ResultStatus::Cancelled;
+}
+
 }  // namespace
 
 Result runComputation(const Computation& computation, const RunControl& control) {
@@ -175,6 +185,7 @@ Result runComputation(const Computation& computation, const RunControl& control)
             case ComputationKind::Curve: runCurve(computation, control, result); break;
             case ComputationKind::Simulation: runSimulation(computation, control, result); break;
             case ComputationKind::Basin: runBasinComputation(computation, control, result); break;
+            case ComputationKind::Surface: runSurface(computation, control, result); break;
         }
     } catch (const std::exception& e) {
         // Exceptions never leave a worker: a failure is a result with its reason.

@@ -19,6 +19,8 @@ CycleScales scalesFor(const CycleProblem& problem, const CycleOptions& options) 
     return {s.state, options.period_scale, s.parameter[problem.free_parameter]};
 }
 bool signChange(double a, double b) { return (a < 0.0 && b > 0.0) || (a > 0.0 && b < 0.0); }
+/// Largest |mu_trivial - 1| at which PD and NS are still detected.
+constexpr double kFloquetTrust = 1e-3;
 }  // namespace
 
 struct CycleIterator::Impl {
@@ -96,6 +98,15 @@ struct CycleIterator::Impl {
                 const std::function<double(const CycleCorrector::Result&)>& test);
     bool endAtBound(const CycleCorrector::Result& r);
     CycleStepOutcome checkStops(std::size_t specials_before);
+    /// The last orbit was a local minimum of the amplitude, small against the step and the
+    /// family's largest amplitude: the family passed through a Hopf point (where it would
+    /// continue as the same orbits shifted by half a period).
+    bool passedHopfPoint(const CycleOrbit& next, double h) const {
+        const std::size_t k = family.orbits.size();
+        if (k < 2 || (start.zero_amplitude && k < 3)) return false;
+        const double a0 = family.orbits[k - 2].amplitude, a1 = family.orbits[k - 1].amplitude;
+        return a1 < a0 && a1 < next.amplitude && a1 < 0.1 * amplitude_peak && a1 < 4.0 * h;
+    }
     void adaptMesh();
 };
 
@@ -173,6 +184,12 @@ CycleStepOutcome CycleIterator::Impl::advance() {
         endAtBound(r);
         return finish(CycleStopReason::BoundReached);
     }
+    if (passedHopfPoint(rec, h)) {
+        CycleOrbit& last = family.orbits.back();
+        addSpecial(CycleEventType::HB, last, false, NAN, "amplitude shrank to zero");
+        family.special_points.back().index = family.orbits.size() - 1;
+        return finish(CycleStopReason::HopfReturn, "the family returned to a Hopf point");
+    }
     if (options.detect_events && !first_segment) {
         const CycleOrbit before = family.orbits.back();  // locate() appends to orbits
         detectEvents(before, floquet, rec, fl, h);
@@ -197,6 +214,10 @@ void CycleIterator::Impl::detectEvents(const CycleOrbit& before, const FloquetAn
         locate(CycleEventType::LPC, h, before.parameter_tangent, after.parameter_tangent,
                [](const CycleCorrector::Result& r) { return r.tangent.parameter; });
     }
+    // Near a homoclinic orbit the multipliers reach 1e10 and more and the condensed monodromy
+    // loses the trivial multiplier: crossings of -1 or of the unit circle mean nothing there.
+    const bool trusted = before.trivial_error < kFloquetTrust && after.trivial_error < kFloquetTrust;
+    if (!trusted) return;
     if (fb.n_real_below_minus_one != fa.n_real_below_minus_one &&
         signChange(fb.pd_test, fa.pd_test)) {
         locate(CycleEventType::PD, h, fb.pd_test, fa.pd_test, [](const CycleCorrector::Result& r) {

@@ -55,8 +55,9 @@ const fs::path& hopfResult() {
     static const fs::path path = [] {
         const fs::path p = cyclesScratch("hopf-special.json");
         const auto r = runProcess(spinscape({"continue", "--model", "hopf", "--set", "omega=2", "--set",
-                                             "s=-1", "--set", "mu=-0.5", "--free", "mu=-0.5:0.5",
-                                             "--special", p.string()}));
+                                             "s=-1", "--set", "mu=-0.37", "--free", "mu=-0.5:0.5",
+                                             "--ds", "0.1", "--ds-max", "0.2", "--special",
+                                             p.string()}));
         EXPECT_EQ(r.exit_code, 0) << r.err;
         return p;
     }();

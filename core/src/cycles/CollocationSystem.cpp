@@ -1,11 +1,39 @@
 #include "spinscape/core/cycles/CollocationSystem.h"
 
 #include <Eigen/LU>
-#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 
 namespace spinscape::core::cycles {
+
+namespace {
+// Gaussian elimination with row pivoting on the columns [c0, c0 + k) of w, rows swapped in
+// place (AUTO's condensation): rows 0..k-1 become the pivot rows, upper triangular in those
+// columns, and the rows below have zeros there. Plain loops: the blocks are ~20 x 30, where
+// Eigen's blocked Householder code spends its time in overhead. False on a zero pivot.
+bool eliminateColumns(Matrix& w, Eigen::Index c0, Eigen::Index k, Vector& factor) {
+    const Eigen::Index rows = w.rows(), cols = w.cols();
+    factor.resize(rows);
+    for (Eigen::Index p = 0; p < k; ++p) {
+        Eigen::Index best = p;
+        for (Eigen::Index r = p + 1; r < rows; ++r) {
+            if (std::abs(w(r, c0 + p)) > std::abs(w(best, c0 + p))) best = r;
+        }
+        const double pivot = w(best, c0 + p);
+        if (!(std::abs(pivot) > 0.0) || !std::isfinite(pivot)) return false;
+        if (best != p) w.row(p).swap(w.row(best));
+        for (Eigen::Index r = p + 1; r < rows; ++r) factor[r] = w(r, c0 + p) / pivot;
+        for (Eigen::Index c = 0; c < cols; ++c) {
+            const double wp = w(p, c);
+            if (wp == 0.0) continue;
+            double* column = &w(0, c);
+            for (Eigen::Index r = p + 1; r < rows; ++r) column[r] -= factor[r] * wp;
+        }
+        for (Eigen::Index r = p + 1; r < rows; ++r) w(r, c0 + p) = 0.0;
+    }
+    return true;
+}
+}  // namespace
 
 double BorderRow::apply(const PeriodicOrbit& x) const {
     return nodes.cwiseProduct(x.nodes).sum() + period * x.period + parameter * x.parameter;
@@ -124,21 +152,23 @@ CollocationSolve CollocationSystem::solve(const PeriodicOrbit& x, const BorderRo
     rb << -(phase.apply(x) - phase.offset), 0.0, -(second.apply(x) - second.offset), 1.0;
     double residual = std::max(std::abs(rb(0, 0)), std::abs(rb(1, 0)));
 
-    Matrix w(m * n, (m + 1) * n + 2), rhs(m * n, 2), other(m * n, 2 * n + 4), bi(2, pi);
-    Eigen::HouseholderQR<Matrix> qr(m * n, pi);
+    Matrix w(m * n, (m + 1) * n + 2), rhs(m * n, 2), wc(m * n, (m + 1) * n + 4), bi(2, pi);
+    Vector factor;
     for (int j = 0; j < nt; ++j) {
         assembleInterval(x, j, w, rhs, residual);
         IntervalFactor& f = intervals_[static_cast<std::size_t>(j)];
-        other << w.leftCols(n), w.middleCols(m * n, n), w.rightCols(2), rhs;
+        // [A | interior | C | T lambda | rhs]: the interior columns are eliminated.
+        wc << w, rhs;
         if (m == 1) {
-            f.reduced = other;
+            f.reduced = wc;
             continue;
         }
-        qr.compute(w.middleCols(n, pi));
-        other.applyOnTheLeft(qr.householderQ().adjoint());
-        f.r = qr.matrixQR().topLeftCorner(pi, pi).triangularView<Eigen::Upper>();
-        f.top = other.topRows(pi);
-        f.reduced = other.bottomRows(n);
+        if (!eliminateColumns(wc, n, pi, factor)) return out;
+        f.r = wc.block(0, n, pi, pi).triangularView<Eigen::Upper>();
+        f.top.resize(pi, 2 * n + 4);
+        f.top << wc.topRows(pi).leftCols(n), wc.topRows(pi).rightCols(n + 4);
+        f.reduced.resize(n, 2 * n + 4);
+        f.reduced << wc.bottomRows(n).leftCols(n), wc.bottomRows(n).rightCols(n + 4);
         for (int i = 1; i < m; ++i) {
             bi.block(0, (i - 1) * n, 1, n) = phase.nodes.col(j * m + i).transpose();
             bi.block(1, (i - 1) * n, 1, n) = second.nodes.col(j * m + i).transpose();
@@ -153,8 +183,7 @@ CollocationSolve CollocationSystem::solve(const PeriodicOrbit& x, const BorderRo
     const Matrix& red0 = intervals_[0].reduced;
     Matrix xs = red0.leftCols(n), ys = red0.middleCols(n, n), zs = red0.middleCols(2 * n, 2),
            ws = red0.rightCols(2);
-    Matrix s2(2 * n, 3 * n + 4), rest(2 * n, 2 * n + 4);
-    Eigen::HouseholderQR<Matrix> sqr(2 * n, n);
+    Matrix s2(2 * n, 3 * n + 4);
     for (int j = 1; j < nt; ++j) {
         const Matrix& red = intervals_[static_cast<std::size_t>(j)].reduced;
         s2.setZero();
@@ -165,16 +194,15 @@ CollocationSolve CollocationSystem::solve(const PeriodicOrbit& x, const BorderRo
         s2.block(n, 0, n, n) = red.leftCols(n);
         s2.block(n, 2 * n, n, n) = red.middleCols(n, n);
         s2.block(n, 3 * n, n, 4) = red.rightCols(4);
-        sqr.compute(s2.leftCols(n));
-        rest = s2.rightCols(2 * n + 4);
-        rest.applyOnTheLeft(sqr.householderQ().adjoint());
+        if (!eliminateColumns(s2, 0, n, factor)) return out;
         StageFactor& st = stages_[static_cast<std::size_t>(j - 1)];
-        st.r = sqr.matrixQR().topLeftCorner(n, n).triangularView<Eigen::Upper>();
-        st.top = rest.topRows(n);
-        xs = rest.bottomRows(n).leftCols(n);
-        ys = rest.bottomRows(n).middleCols(n, n);
-        zs = rest.bottomRows(n).middleCols(2 * n, 2);
-        ws = rest.bottomRows(n).rightCols(2);
+        st.r = s2.topLeftCorner(n, n).triangularView<Eigen::Upper>();
+        st.top = s2.topRows(n).rightCols(2 * n + 4);
+        const auto rest = s2.bottomRows(n).rightCols(2 * n + 4);
+        xs = rest.leftCols(n);
+        ys = rest.middleCols(n, n);
+        zs = rest.middleCols(2 * n, 2);
+        ws = rest.rightCols(2);
         const Matrix s = st.r.transpose()
                              .triangularView<Eigen::Lower>()
                              .solve(bmesh.middleCols(j * n, n).transpose())

@@ -96,13 +96,16 @@ TEST(AlflexCycles, FamilyFromTheHopfPointAtDeltaDeltaE4) {
                   << sp.orbit.state_max[ip] / kDeg << (sp.converged ? "" : " (not located)") << "\n";
     }
     ASSERT_GT(f.orbits.size(), 5u);
-    // The trivial multiplier is 1 to ~1e-10 of the largest multiplier (the condensed
-    // monodromy's relative accuracy); near the homoclinic end (T > 10 T_Hopf, multipliers
-    // 1e8 .. 1e13) it is lost.
+    // The trivial multiplier is 1 to ~1e-9 of the largest multiplier (the condensed
+    // monodromy's relative accuracy); at the fold a second multiplier meets it (a Jordan
+    // block: errors grow like the square root of the perturbation); near the homoclinic end
+    // (T > 10 T_Hopf, multipliers 1e8 .. 1e13) it is lost.
     for (std::size_t i = 1; i < f.orbits.size(); ++i) {
         const CycleOrbit& o = f.orbits[i];
         if (o.period() > 10.0 * f.orbits[0].period()) break;
-        EXPECT_LT(o.trivial_error, 1e-9 * (1.0 + std::abs(o.multipliers[1]))) << i;
+        const bool double_one = std::abs(o.multipliers[1] - 1.0) < 0.1;
+        EXPECT_LT(o.trivial_error, double_one ? 1e-6 : 1e-9 * (1.0 + std::abs(o.multipliers[1])))
+            << i;
     }
     // Supercritical (l1 < 0): the small cycles lie past the Hopf point and attract.
     EXPECT_LT(r.hopf.lyapunov, 0.0);

@@ -4,11 +4,12 @@
 //   sum_i l_i'(z_k) u_{j,i} - h_j T f(u(z_k), lambda) = 0   (NTST x NCOL collocation points)
 //   u(0) - u(1) = 0                                           (periodicity)
 //   two border rows: a phase condition and the pseudo-arclength (or a fixed parameter).
-// Per interval the NCOL - 1 interior nodes are eliminated by a QR of their block, then the
-// mesh values u_1..u_{NTST-1} one by one (QR of the stacked interval blocks), leaving a
+// Per interval the NCOL - 1 interior nodes are eliminated (Gaussian elimination with row
+// pivoting on their block), then the mesh values u_1..u_{NTST-1} one by one (the same on
+// the stacked pair of interval blocks), leaving a
 // dense system in (u_0, u_NTST, T, lambda): cost linear in NTST. The last stage is
 // X u_0 + Y u_NTST = ..., so the monodromy matrix is M = -Y^-1 X (product of the condensed
-// interval blocks, computed stably by orthogonal eliminations).
+// interval blocks, formed by pivoted eliminations, never as an explicit product).
 
 #include <memory>
 #include <vector>

@@ -61,11 +61,28 @@ const char* const kExample =
     "      --ds 0.5 --ds-max 5 --output cycles.csv --special cycles.json\n";
 
 std::vector<OptionSpec> specs() {
-    return {{"model"},      {"formulation"}, {"set", true, true}, {"from"},      {"history"},
-            {"free"},       {"down", false}, {"ntst"},            {"ncol"},      {"ds"},
-            {"ds-min"},     {"ds-max"},      {"max-steps"},       {"tolerance"}, {"adapt"},
-            {"max-period"}, {"scaling"},     {"no-locate", false}, {"switch-pd", false},
-            {"output"},     {"special"},     {"no-orbits", false}};
+    return {{"model"},
+            {"formulation"},
+            {"set", true, true},
+            {"from"},
+            {"history"},
+            {"free"},
+            {"down", false},
+            {"ntst"},
+            {"ncol"},
+            {"ds"},
+            {"ds-min"},
+            {"ds-max"},
+            {"max-steps"},
+            {"tolerance"},
+            {"adapt"},
+            {"max-period"},
+            {"scaling"},
+            {"no-locate", false},
+            {"switch-pd", false},
+            {"output"},
+            {"special"},
+            {"no-orbits", false}};
 }
 
 /// "FILE.json#SEL" -> the file and the index of the chosen special point. The one place that
@@ -92,9 +109,9 @@ FromSelection selectFrom(const std::string& text, const nlohmann::json& file_jso
     }
     const auto colon = sel.find(':');
     const std::string label = sel.substr(0, colon);
-    const int k = colon == std::string::npos ? 0
-                                             : static_cast<int>(parseNumber(sel.substr(colon + 1),
-                                                                            "--from #LABEL:K"));
+    const int k = colon == std::string::npos
+                      ? 0
+                      : static_cast<int>(parseNumber(sel.substr(colon + 1), "--from #LABEL:K"));
     int seen = 0;
     for (std::size_t i = 0; i < sps.size(); ++i)
         if (sps[i].value("type", std::string()) == label && seen++ == k) {
@@ -143,17 +160,21 @@ cyc::CycleOptions optionsFrom(const Arguments& args) {
 /// The system: --model overrides the file's run record.
 LoadedSystem systemFor(const Arguments& args, const nlohmann::json* j) {
     std::vector<std::string> a;
-    if (auto m = args.value("model")) a = {"--model", *m};
+    if (auto m = args.value("model"))
+        a = {"--model", *m};
     else if (j && j->contains("run") && (*j)["run"].contains("model"))
         a = {"--model", (*j)["run"]["model"].get<std::string>()};
-    else throw InputError("--model is required (the --from file records no /run/model)");
-    if (auto f = args.value("formulation")) a.insert(a.end(), {"--formulation", *f});
+    else
+        throw InputError("--model is required (the --from file records no /run/model)");
+    if (auto f = args.value("formulation"))
+        a.insert(a.end(), {"--formulation", *f});
     else if (!args.has("model") && j && (*j)["run"].contains("formulation"))
         a.insert(a.end(), {"--formulation", (*j)["run"]["formulation"].get<std::string>()});
     const std::vector<std::string> sets =
         args.has("set") ? args.values("set")
-                        : (j && (*j)["run"].contains("sets") ? (*j)["run"]["sets"].get<std::vector<std::string>>()
-                                                             : std::vector<std::string>{});
+                        : (j && (*j)["run"].contains("sets")
+                               ? (*j)["run"]["sets"].get<std::vector<std::string>>()
+                               : std::vector<std::string>{});
     for (const std::string& s : sets) a.insert(a.end(), {"--set", s});
     return loadSystem(Arguments(a, continuationOptionSpecs(), "cycles"));
 }
@@ -183,7 +204,8 @@ cyc::CycleStart historyStart(const cyc::CycleProblem& problem, const cyc::CycleO
     for (Eigen::Index i = 0; i < sys.stateCount(); ++i) {
         const core::Variable& v = sys.states()[static_cast<std::size_t>(i)];
         const std::vector<double> col = table.numbers(table.require(v.name));
-        for (Eigen::Index k = 0; k < times.size(); ++k) states(i, k) = v.fromDisplay(col[static_cast<std::size_t>(k)]);
+        for (Eigen::Index k = 0; k < times.size(); ++k)
+            states(i, k) = v.fromDisplay(col[static_cast<std::size_t>(k)]);
     }
     if (!states.allFinite() || !times.allFinite())
         throw InputError("--history " + path + ": empty or non-numeric cells");
@@ -198,8 +220,10 @@ std::string summary(const core::DynamicalSystem& sys, const cyc::CycleFamily& f)
     o << f.orbits.size() << " orbits from " << f.start << " in " << v.name;
     for (const auto& sp : f.special_points) {
         if (sp.type == cyc::CycleEventType::EP) continue;
-        o << "; " << cyc::label(sp.type) << ' ' << v.name << '=' << shortNumber(v.toDisplay(sp.orbit.parameter()))
-          << (v.display_unit == "1" ? "" : " " + v.display_unit) << " T=" << shortNumber(sp.orbit.period()) << " s";
+        o << "; " << cyc::label(sp.type) << ' ' << v.name << '='
+          << shortNumber(v.toDisplay(sp.orbit.parameter()))
+          << (v.display_unit == "1" ? "" : " " + v.display_unit)
+          << " T=" << shortNumber(sp.orbit.period()) << " s";
     }
     o << " (stop: " << cyc::toString(f.stop) << ")";
     return o.str();
@@ -209,8 +233,10 @@ int run(const std::vector<std::string>& argv) {
     const Arguments args(argv, specs(), "cycles");
     if (!args.positionals().empty())
         throw InputError("unexpected argument '" + args.positionals().front() + "' (see --help)");
-    if (args.has("from") == args.has("history")) throw InputError("give exactly one of --from and --history");
-    if (!args.has("output") && !args.has("special")) throw InputError("give --output FILE.csv and/or --special FILE.json");
+    if (args.has("from") == args.has("history"))
+        throw InputError("give exactly one of --from and --history");
+    if (!args.has("output") && !args.has("special"))
+        throw InputError("give --output FILE.csv and/or --special FILE.json");
     checkOutputs(args, {"output", "special"});
     const cyc::CycleOptions options = optionsFrom(args);
     nlohmann::json file;
@@ -227,13 +253,15 @@ int run(const std::vector<std::string>& argv) {
     cyc::CycleStart start;
     if (args.has("from")) {
         const std::string where = from.path + ": /special_points/" + std::to_string(from.index);
-        const cont::SpecialPoint sp = cont::specialPointFromJson(file["special_points"][from.index], where);
+        const cont::SpecialPoint sp =
+            cont::specialPointFromJson(file["special_points"][from.index], where);
         if (sp.parameters.size() != sys.parameterCount() || sp.state.size() != sys.stateCount())
             throw InputError(where + ": sizes do not match model " + sys.name());
         problem.parameters = sp.parameters;
         const double lambda = sp.parameters[range.index];
         if (lambda < range.min || lambda > range.max)
-            throw InputError("--free " + range.name + ": the range does not contain the point's value");
+            throw InputError("--free " + range.name +
+                             ": the range does not contain the point's value");
         try {
             start = cyc::startAtHopf(problem, options, sp.state, lambda);
         } catch (const InputError& e) {
@@ -246,26 +274,33 @@ int run(const std::vector<std::string>& argv) {
     if (args.has("switch-pd")) {
         for (const auto& sp : families[0].special_points)
             if (sp.type == cyc::CycleEventType::PD && sp.converged) {
-                families.push_back(cyc::continueCycles(problem, options, cyc::startAtPeriodDoubling(problem, options, sp.orbit)));
+                families.push_back(cyc::continueCycles(
+                    problem, options, cyc::startAtPeriodDoubling(problem, options, sp.orbit)));
                 break;
             }
     }
     if (auto out = args.value("output")) cyc::writeFamilyCsv(*out, sys, families[0]);
     if (auto s = args.value("special")) {
-        nlohmann::json r = {{"kind", "cycle-families"}, {"system", sys.name()}, {"families", nlohmann::json::array()}};
-        for (const auto& f : families) r["families"].push_back(cyc::toJson(sys, f, !args.has("no-orbits")));
+        nlohmann::json r = {{"kind", "cycle-families"},
+                            {"system", sys.name()},
+                            {"families", nlohmann::json::array()}};
+        for (const auto& f : families)
+            r["families"].push_back(cyc::toJson(sys, f, !args.has("no-orbits")));
         r["run"] = runRecord("cycles", argv, loaded);
-        r["run"]["free"] = {{"name", range.name},
-                            {"min", sys.parameters()[static_cast<std::size_t>(range.index)].toDisplay(range.min)},
-                            {"max", sys.parameters()[static_cast<std::size_t>(range.index)].toDisplay(range.max)}};
+        r["run"]["free"] = {
+            {"name", range.name},
+            {"min", sys.parameters()[static_cast<std::size_t>(range.index)].toDisplay(range.min)},
+            {"max", sys.parameters()[static_cast<std::size_t>(range.index)].toDisplay(range.max)}};
         core::analysis::writeJson(*s, r);
     }
     for (std::size_t i = 0; i < families.size(); ++i)
-        std::cout << "cycles: " << (i ? "doubled family: " : "") << summary(sys, families[i]) << "\n";
+        std::cout << "cycles: " << (i ? "doubled family: " : "") << summary(sys, families[i])
+                  << "\n";
     return 0;
 }
 
-const RegisterCommand registration({"cycles", "limit-cycle families from a Hopf point or a simulation",
+const RegisterCommand registration({"cycles",
+                                    "limit-cycle families from a Hopf point or a simulation",
                                     std::string(kHelp) + kExample, run});
 
 }  // namespace

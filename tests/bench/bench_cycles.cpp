@@ -81,9 +81,9 @@ void BM_AlflexCycleFamilyToFold(benchmark::State& state) {
         benchmark::DoNotOptimize(orbits);
     }
     state.counters["orbits"] = static_cast<double>(orbits);
-    state.counters["orbits_per_s"] = benchmark::Counter(
-        static_cast<double>(orbits) * static_cast<double>(state.iterations()),
-        benchmark::Counter::kIsRate);
+    state.counters["orbits_per_s"] =
+        benchmark::Counter(static_cast<double>(orbits) * static_cast<double>(state.iterations()),
+                           benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_AlflexCycleFamilyToFold)->Unit(benchmark::kMillisecond);
 

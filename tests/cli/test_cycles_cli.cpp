@@ -19,7 +19,8 @@ using spinscape::testing::runProcess;
 namespace {
 
 fs::path cyclesScratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("spinscape_cycles_" + std::to_string(getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("spinscape_cycles_" + std::to_string(getpid()));
     fs::create_directories(dir);
     return dir / name;
 }
@@ -54,10 +55,10 @@ std::size_t columnOf(const std::vector<std::string>& header, const std::string& 
 const fs::path& hopfResult() {
     static const fs::path path = [] {
         const fs::path p = cyclesScratch("hopf-special.json");
-        const auto r = runProcess(spinscape({"continue", "--model", "hopf", "--set", "omega=2", "--set",
-                                             "s=-1", "--set", "mu=-0.37", "--free", "mu=-0.5:0.5",
-                                             "--ds", "0.1", "--ds-max", "0.2", "--special",
-                                             p.string()}));
+        const auto r =
+            runProcess(spinscape({"continue", "--model", "hopf", "--set", "omega=2", "--set",
+                                  "s=-1", "--set", "mu=-0.37", "--free", "mu=-0.5:0.5", "--ds",
+                                  "0.1", "--ds-max", "0.2", "--special", p.string()}));
         EXPECT_EQ(r.exit_code, 0) << r.err;
         return p;
     }();
@@ -66,9 +67,9 @@ const fs::path& hopfResult() {
 
 TEST(CyclesCli, HopfFamilyFromASavedHopfPoint) {
     const fs::path csv = cyclesScratch("cycles.csv"), json = cyclesScratch("cycles.json");
-    const auto r = runProcess(spinscape({"cycles", "--from", hopfResult().string() + "#HB", "--ntst", "40",
-                                         "--ds", "0.02", "--ds-max", "0.1", "--output", csv.string(),
-                                         "--special", json.string()}));
+    const auto r = runProcess(spinscape({"cycles", "--from", hopfResult().string() + "#HB",
+                                         "--ntst", "40", "--ds", "0.02", "--ds-max", "0.1",
+                                         "--output", csv.string(), "--special", json.string()}));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;
     EXPECT_NE(r.out.find("cycles: "), std::string::npos);
@@ -105,12 +106,15 @@ TEST(CyclesCli, HopfFamilyFromASavedHopfPoint) {
 TEST(CyclesCli, BadInputIsOneLineAndExitTwo) {
     const fs::path csv = cyclesScratch("bad.csv");
     const std::vector<std::vector<std::string>> cases = {
-        {"cycles", "--from", cyclesScratch("missing.json").string() + "#HB", "--output", csv.string()},
+        {"cycles", "--from", cyclesScratch("missing.json").string() + "#HB", "--output",
+         csv.string()},
         {"cycles", "--from", hopfResult().string() + "#LP", "--output", csv.string()},
-        {"cycles", "--from", hopfResult().string() + "#HB", "--ntst", "0", "--output", csv.string()},
-        {"cycles", "--from", hopfResult().string() + "#HB", "--free", "nope=0:1", "--output", csv.string()},
-        {"cycles", "--history", cyclesScratch("none.csv").string(), "--model", "hopf", "--free", "mu=0:1",
-         "--output", csv.string()},
+        {"cycles", "--from", hopfResult().string() + "#HB", "--ntst", "0", "--output",
+         csv.string()},
+        {"cycles", "--from", hopfResult().string() + "#HB", "--free", "nope=0:1", "--output",
+         csv.string()},
+        {"cycles", "--history", cyclesScratch("none.csv").string(), "--model", "hopf", "--free",
+         "mu=0:1", "--output", csv.string()},
         {"cycles", "--from", hopfResult().string()},
     };
     for (const auto& c : cases) {

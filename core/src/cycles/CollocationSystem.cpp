@@ -71,8 +71,7 @@ BorderRow CollocationSystem::phaseRow(const PeriodicOrbit& reference) const {
 }
 
 BorderRow CollocationSystem::innerProductRow(const PeriodicOrbit& d, const Vector& state_scale,
-                                             double period_scale,
-                                             double parameter_scale) const {
+                                             double period_scale, double parameter_scale) const {
     const int m = basis_.ncol();
     const Vector weight = state_scale.cwiseAbs2().cwiseInverse();
     BorderRow row;
@@ -81,9 +80,8 @@ BorderRow CollocationSystem::innerProductRow(const PeriodicOrbit& d, const Vecto
         const double h = d.mesh[j + 1] - d.mesh[j];
         const auto v = d.nodes.middleCols(static_cast<Eigen::Index>(j) * m, m + 1);
         for (int k = 0; k < m; ++k) {
-            const Vector value =
-                (v * basis_.values().row(k).transpose()).cwiseProduct(weight) * h *
-                basis_.gaussWeights()[k];
+            const Vector value = (v * basis_.values().row(k).transpose()).cwiseProduct(weight) * h *
+                                 basis_.gaussWeights()[k];
             for (int i = 0; i <= m; ++i) row.nodes.col(j * m + i) += basis_.values()(k, i) * value;
         }
     }
@@ -173,7 +171,8 @@ CollocationSolve CollocationSystem::solve(const PeriodicOrbit& x, const BorderRo
             bi.block(0, (i - 1) * n, 1, n) = phase.nodes.col(j * m + i).transpose();
             bi.block(1, (i - 1) * n, 1, n) = second.nodes.col(j * m + i).transpose();
         }
-        const Matrix s = f.r.transpose().triangularView<Eigen::Lower>().solve(bi.transpose()).transpose();
+        const Matrix s =
+            f.r.transpose().triangularView<Eigen::Lower>().solve(bi.transpose()).transpose();
         bmesh.middleCols(j * n, n) -= s * f.top.leftCols(n);
         bmesh.middleCols((j + 1) * n, n) -= s * f.top.middleCols(n, n);
         bg -= s * f.top.middleCols(2 * n, 2);

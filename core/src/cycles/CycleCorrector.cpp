@@ -15,12 +15,11 @@ PeriodicOrbit combine(const PeriodicOrbit& a, double s, const PeriodicOrbit& b) 
 
 double CycleCorrector::scaledMaxNorm(const PeriodicOrbit& d) const {
     const double u = (d.nodes.array().colwise() / scales_.state.array()).abs().maxCoeff();
-    return std::max({u, std::abs(d.period) / scales_.period,
-                     std::abs(d.parameter) / scales_.parameter});
+    return std::max(
+        {u, std::abs(d.period) / scales_.period, std::abs(d.parameter) / scales_.parameter});
 }
 
-CycleCorrector::Result CycleCorrector::correct(const PeriodicOrbit& guess,
-                                               const BorderRow& second,
+CycleCorrector::Result CycleCorrector::correct(const PeriodicOrbit& guess, const BorderRow& second,
                                                const PeriodicOrbit& phase_reference) const {
     Result r;
     r.x = guess;
@@ -46,8 +45,8 @@ CycleCorrector::Result CycleCorrector::correct(const PeriodicOrbit& guess,
 
 BorderRow CycleCorrector::hyperplane(const PeriodicOrbit& tangent,
                                      const PeriodicOrbit& through) const {
-    BorderRow row = system_.innerProductRow(tangent, scales_.state, scales_.period,
-                                            scales_.parameter);
+    BorderRow row =
+        system_.innerProductRow(tangent, scales_.state, scales_.period, scales_.parameter);
     row.offset = row.apply(through);
     return row;
 }

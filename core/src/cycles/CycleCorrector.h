@@ -20,7 +20,7 @@ struct CycleScales {
 PeriodicOrbit combine(const PeriodicOrbit& a, double s, const PeriodicOrbit& b);
 
 class CycleCorrector {
-public:
+  public:
     struct Result {
         bool ok = false;
         PeriodicOrbit x;
@@ -46,7 +46,7 @@ public:
     const CycleScales& scales() const { return scales_; }
     CollocationSystem& system() const { return system_; }
 
-private:
+  private:
     double scaledMaxNorm(const PeriodicOrbit& d) const;
     CollocationSystem& system_;
     const CycleOptions& options_;

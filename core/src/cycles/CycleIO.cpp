@@ -19,7 +19,9 @@ std::string fmt(double v) {
     std::snprintf(buf, sizeof buf, "%.15g", v);
     return buf;
 }
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json number(double v) {
+    return std::isfinite(v) ? json(v) : json(nullptr);
+}
 json vectorJson(const Vector& v) {
     json a = json::array();
     for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(number(v[i]));
@@ -116,8 +118,9 @@ std::string familyCsv(const DynamicalSystem& system, const CycleFamily& f) {
         out << ',' << fmt(o.period());
         for (Eigen::Index i = 0; i < n; ++i) {
             const Variable& v = system.states()[static_cast<std::size_t>(i)];
-            out << ',' << fmt(v.toDisplay(o.state_min[i])) << ',' << fmt(v.toDisplay(o.state_max[i]))
-                << ',' << fmt(0.5 * v.toDisplay(o.state_max[i] - o.state_min[i]));
+            out << ',' << fmt(v.toDisplay(o.state_min[i])) << ','
+                << fmt(v.toDisplay(o.state_max[i])) << ','
+                << fmt(0.5 * v.toDisplay(o.state_max[i] - o.state_min[i]));
         }
         out << ',' << o.stability.label << ',' << o.stability.n_unstable_real << ','
             << o.stability.n_unstable_complex << ',' << fmt(o.trivial_error);

@@ -18,7 +18,9 @@ CycleScales scalesFor(const CycleProblem& problem, const CycleOptions& options) 
     const continuation::Scaling s = continuation::resolveScaling(*problem.system, c);
     return {s.state, options.period_scale, s.parameter[problem.free_parameter]};
 }
-bool signChange(double a, double b) { return (a < 0.0 && b > 0.0) || (a > 0.0 && b < 0.0); }
+bool signChange(double a, double b) {
+    return (a < 0.0 && b > 0.0) || (a > 0.0 && b < 0.0);
+}
 /// Largest |mu_trivial - 1| at which PD and NS are still detected.
 constexpr double kFloquetTrust = 1e-3;
 }  // namespace
@@ -92,8 +94,8 @@ struct CycleIterator::Impl {
     CycleStepOutcome begin();
     CycleStepOutcome advance();
     bool correctStep(double& h, CycleCorrector::Result& r);
-    void detectEvents(const CycleOrbit& before, const FloquetAnalysis& fb,
-                      const CycleOrbit& after, const FloquetAnalysis& fa, double h);
+    void detectEvents(const CycleOrbit& before, const FloquetAnalysis& fb, const CycleOrbit& after,
+                      const FloquetAnalysis& fa, double h);
     void locate(CycleEventType type, double h, double test_a, double test_b,
                 const std::function<double(const CycleCorrector::Result&)>& test);
     bool endAtBound(const CycleCorrector::Result& r);
@@ -115,9 +117,9 @@ CycleStepOutcome CycleIterator::Impl::begin() {
     CycleOrbit rec;
     if (start.tangent.nodes.size() == 0) {
         CycleCorrector::Result r = corrector.correct(
-            start.orbit, corrector.fixedParameter(start.orbit, start.orbit.parameter),
-            start.orbit);
-        if (!r.ok) return finish(CycleStopReason::NotConverging, "the start orbit did not converge");
+            start.orbit, corrector.fixedParameter(start.orbit, start.orbit.parameter), start.orbit);
+        if (!r.ok)
+            return finish(CycleStopReason::NotConverging, "the start orbit did not converge");
         x = r.x;
         tangent = r.tangent;
         if (start.direction < 0) tangent = combine(tangent, -2.0, tangent);
@@ -139,8 +141,8 @@ CycleStepOutcome CycleIterator::Impl::begin() {
             rec.stability = floquet.stability;
             rec.amplitude = 0.0;
         } else {
-            const CollocationSolve s = system.solve(
-                x, system.phaseRow(x), corrector.hyperplane(tangent, x));
+            const CollocationSolve s =
+                system.solve(x, system.phaseRow(x), corrector.hyperplane(tangent, x));
             r.monodromy = Matrix::Constant(x.dimension(), x.dimension(), NAN);
             if (s.ok) r.monodromy = s.monodromy;
             rec = corrector.record(r, 0.0, &floquet);
@@ -160,10 +162,11 @@ bool CycleIterator::Impl::correctStep(double& h, CycleCorrector::Result& r) {
         r = corrector.correct(predicted, corrector.hyperplane(tangent, predicted), predicted);
         if (r.ok) {
             // A tangent that turns by more than ~37 degrees means the corrector jumped.
-            const double turn = system.innerProductRow(tangent, corrector.scales().state,
-                                                       corrector.scales().period,
-                                                       corrector.scales().parameter)
-                                    .apply(r.tangent);
+            const double turn =
+                system
+                    .innerProductRow(tangent, corrector.scales().state, corrector.scales().period,
+                                     corrector.scales().parameter)
+                    .apply(r.tangent);
             if (turn > 0.8 || h <= 4.0 * options.ds_min) return true;
         }
         h *= 0.5;
@@ -195,9 +198,12 @@ CycleStepOutcome CycleIterator::Impl::advance() {
         detectEvents(before, floquet, rec, fl, h);
     }
     first_segment = false;
-    if (r.iterations <= 3) ds = std::min(h * options.step_growth, options.ds_max);
-    else if (r.iterations >= 6) ds = std::max(h / options.step_growth, options.ds_min);
-    else ds = h;
+    if (r.iterations <= 3)
+        ds = std::min(h * options.step_growth, options.ds_max);
+    else if (r.iterations >= 6)
+        ds = std::max(h / options.step_growth, options.ds_min);
+    else
+        ds = h;
     x = r.x;
     tangent = r.tangent;
     floquet = fl;
@@ -216,7 +222,8 @@ void CycleIterator::Impl::detectEvents(const CycleOrbit& before, const FloquetAn
     }
     // Near a homoclinic orbit the multipliers reach 1e10 and more and the condensed monodromy
     // loses the trivial multiplier: crossings of -1 or of the unit circle mean nothing there.
-    const bool trusted = before.trivial_error < kFloquetTrust && after.trivial_error < kFloquetTrust;
+    const bool trusted =
+        before.trivial_error < kFloquetTrust && after.trivial_error < kFloquetTrust;
     if (!trusted) return;
     if (fb.n_real_below_minus_one != fa.n_real_below_minus_one &&
         signChange(fb.pd_test, fa.pd_test)) {
@@ -334,7 +341,8 @@ CycleIterator::CycleIterator(CycleProblem problem, CycleOptions options, CycleSt
     problem.validate();
     options.validate();
     if (start.orbit.dimension() != problem.system->stateCount() || start.orbit.ntst() < 1 ||
-        start.orbit.nodes.cols() != static_cast<Eigen::Index>(start.orbit.ntst()) * options.ncol + 1) {
+        start.orbit.nodes.cols() !=
+            static_cast<Eigen::Index>(start.orbit.ntst()) * options.ncol + 1) {
         throw InputError("cycle start: the orbit's size does not match the model and ncol");
     }
     impl_ = std::make_unique<Impl>(std::move(problem), std::move(options), std::move(start));
@@ -357,12 +365,24 @@ CycleStopReason CycleIterator::run() {
     while (!finished()) step();
     return impl_->stop;
 }
-bool CycleIterator::finished() const { return impl_->stop != CycleStopReason::None; }
-CycleStopReason CycleIterator::stopReason() const { return impl_->stop; }
-const CycleFamily& CycleIterator::family() const { return impl_->family; }
-CycleFamily CycleIterator::takeFamily() { return std::move(impl_->family); }
-void CycleIterator::setCancelFlag(const std::atomic<bool>* flag) { impl_->cancel_flag = flag; }
-void CycleIterator::requestCancel() { impl_->cancel.store(true); }
+bool CycleIterator::finished() const {
+    return impl_->stop != CycleStopReason::None;
+}
+CycleStopReason CycleIterator::stopReason() const {
+    return impl_->stop;
+}
+const CycleFamily& CycleIterator::family() const {
+    return impl_->family;
+}
+CycleFamily CycleIterator::takeFamily() {
+    return std::move(impl_->family);
+}
+void CycleIterator::setCancelFlag(const std::atomic<bool>* flag) {
+    impl_->cancel_flag = flag;
+}
+void CycleIterator::requestCancel() {
+    impl_->cancel.store(true);
+}
 
 CycleFamily continueCycles(const CycleProblem& problem, const CycleOptions& options,
                            const CycleStart& start) {

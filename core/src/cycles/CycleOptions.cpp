@@ -17,7 +17,9 @@ std::string num(double v) {
     s << v;
     return s.str();
 }
-bool finitePositive(double v) { return std::isfinite(v) && v > 0.0; }
+bool finitePositive(double v) {
+    return std::isfinite(v) && v > 0.0;
+}
 }  // namespace
 
 void CycleOptions::validate() const {
@@ -48,27 +50,42 @@ void CycleOptions::validate() const {
 
 std::string_view toString(CycleStopReason reason) {
     switch (reason) {
-        case CycleStopReason::None: return "none";
-        case CycleStopReason::BoundReached: return "bound-reached";
-        case CycleStopReason::StepUnderflow: return "step-underflow";
-        case CycleStopReason::Singular: return "singular";
-        case CycleStopReason::NotConverging: return "not-converging";
-        case CycleStopReason::MaxSteps: return "max-steps";
-        case CycleStopReason::Cancelled: return "cancelled";
-        case CycleStopReason::PeriodUnbounded: return "period-unbounded";
-        case CycleStopReason::HopfReturn: return "hopf-return";
-        case CycleStopReason::OutsideValidRegion: return "outside-valid-region";
+        case CycleStopReason::None:
+            return "none";
+        case CycleStopReason::BoundReached:
+            return "bound-reached";
+        case CycleStopReason::StepUnderflow:
+            return "step-underflow";
+        case CycleStopReason::Singular:
+            return "singular";
+        case CycleStopReason::NotConverging:
+            return "not-converging";
+        case CycleStopReason::MaxSteps:
+            return "max-steps";
+        case CycleStopReason::Cancelled:
+            return "cancelled";
+        case CycleStopReason::PeriodUnbounded:
+            return "period-unbounded";
+        case CycleStopReason::HopfReturn:
+            return "hopf-return";
+        case CycleStopReason::OutsideValidRegion:
+            return "outside-valid-region";
     }
     return "none";
 }
 
 std::string_view label(CycleEventType type) {
     switch (type) {
-        case CycleEventType::LPC: return "LPC";
-        case CycleEventType::PD: return "PD";
-        case CycleEventType::NS: return "NS";
-        case CycleEventType::HB: return "HB";
-        case CycleEventType::EP: return "EP";
+        case CycleEventType::LPC:
+            return "LPC";
+        case CycleEventType::PD:
+            return "PD";
+        case CycleEventType::NS:
+            return "NS";
+        case CycleEventType::HB:
+            return "HB";
+        case CycleEventType::EP:
+            return "EP";
     }
     return "EP";
 }

@@ -38,7 +38,8 @@ void CycleProblem::validate() const {
         throw InputError("cycle problem: " + std::to_string(system->parameterCount()) +
                          " finite parameters needed");
     }
-    if (std::isnan(parameter_min) || std::isnan(parameter_max) || !(parameter_min < parameter_max)) {
+    if (std::isnan(parameter_min) || std::isnan(parameter_max) ||
+        !(parameter_min < parameter_max)) {
         throw InputError("cycle problem: the parameter range is empty");
     }
 }
@@ -91,17 +92,20 @@ CycleStart startFromHistory(const CycleProblem& problem, const CycleOptions& opt
     }
     const double extent = d.maxCoeff();
     Eigen::Index i = k - 1;
-    while (i > 0 && d[i] < 0.5 * extent) --i;            // leave the end's neighbourhood
-    while (i > 0 && d[i] >= closure * extent) --i;      // the last return ...
-    while (i > 0 && d[i - 1] < d[i]) --i;               // ... at its closest approach
+    while (i > 0 && d[i] < 0.5 * extent) --i;       // leave the end's neighbourhood
+    while (i > 0 && d[i] >= closure * extent) --i;  // the last return ...
+    while (i > 0 && d[i - 1] < d[i]) --i;           // ... at its closest approach
     if (i == 0 || !(extent > 0.0)) {
-        throw InputError("cycle start: the history does not close on itself (no return of its "
-                         "final state within " + std::to_string(closure) + " of its extent)");
+        throw InputError(
+            "cycle start: the history does not close on itself (no return of its "
+            "final state within " +
+            std::to_string(closure) + " of its extent)");
     }
     const double t0 = times[i], period = times[k - 1] - times[i];
     CycleStart start;
-    start.orbit = constantOrbit(states.col(k - 1), period, problem.parameters[problem.free_parameter],
-                                options.ntst, options.ncol);
+    start.orbit =
+        constantOrbit(states.col(k - 1), period, problem.parameters[problem.free_parameter],
+                      options.ntst, options.ncol);
     const Vector nt = start.orbit.nodeTimes();
     Eigen::Index seg = i;
     for (Eigen::Index c = 0; c + 1 < nt.size(); ++c) {
@@ -137,7 +141,8 @@ CycleStart startAtPeriodDoubling(const CycleProblem& problem, const CycleOptions
     Eigen::EigenSolver<Matrix> eig(s.monodromy, true);
     Eigen::Index best = 0;
     for (Eigen::Index i = 1; i < eig.eigenvalues().size(); ++i) {
-        if (std::abs(eig.eigenvalues()[i] + 1.0) < std::abs(eig.eigenvalues()[best] + 1.0)) best = i;
+        if (std::abs(eig.eigenvalues()[i] + 1.0) < std::abs(eig.eigenvalues()[best] + 1.0))
+            best = i;
     }
     Vector v0 = eig.eigenvectors().col(best).real();
     v0.normalize();

@@ -47,7 +47,9 @@ PeriodicOrbit remesh(const PeriodicOrbit& orbit, const CollocationBasis& basis,
     return out;
 }
 
-Vector uniformMesh(int ntst) { return Vector::LinSpaced(ntst + 1, 0.0, 1.0); }
+Vector uniformMesh(int ntst) {
+    return Vector::LinSpaced(ntst + 1, 0.0, 1.0);
+}
 
 Vector adaptedMesh(const PeriodicOrbit& orbit, const CollocationBasis& basis,
                    const Vector& state_scale, int ntst) {
@@ -78,8 +80,8 @@ Vector adaptedMesh(const PeriodicOrbit& orbit, const CollocationBasis& basis,
     Vector cumulative(n_int + 1);
     cumulative[0] = 0.0;
     for (int j = 0; j < n_int; ++j) {
-        cumulative[j + 1] = cumulative[j] +
-                            std::max(density[j], floor) * (orbit.mesh[j + 1] - orbit.mesh[j]);
+        cumulative[j + 1] =
+            cumulative[j] + std::max(density[j], floor) * (orbit.mesh[j + 1] - orbit.mesh[j]);
     }
     if (!(cumulative[n_int] > 0.0) || !std::isfinite(cumulative[n_int])) return uniformMesh(ntst);
     Vector mesh(ntst + 1);

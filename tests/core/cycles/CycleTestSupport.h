@@ -32,14 +32,15 @@ inline CycleProblem problemFor(std::shared_ptr<const DynamicalSystem> system,
 
 /// dx/dt = f(x, p) at fixed p, for the RK4 integrator.
 class FixedParameterRhs final : public OdeRhs {
-public:
-    FixedParameterRhs(const DynamicalSystem& system, Vector p) : system_(system), p_(std::move(p)) {}
+  public:
+    FixedParameterRhs(const DynamicalSystem& system, Vector p)
+        : system_(system), p_(std::move(p)) {}
     Eigen::Index dimension() const override { return system_.stateCount(); }
     void operator()(double, ConstVectorRef z, VectorRef dz) const override {
         system_.evaluate(z, p_, dz);
     }
 
-private:
+  private:
     const DynamicalSystem& system_;
     Vector p_;
 };

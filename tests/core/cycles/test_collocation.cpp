@@ -34,7 +34,8 @@ TEST(CollocationBasis, GaussRuleAndLagrangeBasisAreExact) {
             EXPECT_NEAR(b.values().row(k).dot(nodes), std::pow(z, m), 1e-12);
             EXPECT_NEAR(b.derivatives().row(k).dot(nodes), m * std::pow(z, m - 1), 1e-10);
         }
-        EXPECT_NEAR(b.highestDerivative().dot(nodes), std::tgamma(m + 1.0), 1e-8 * std::tgamma(m + 1.0));
+        EXPECT_NEAR(b.highestDerivative().dot(nodes), std::tgamma(m + 1.0),
+                    1e-8 * std::tgamma(m + 1.0));
     }
     EXPECT_THROW(CollocationBasis(0), InputError);
     EXPECT_THROW(CollocationBasis(8), InputError);
@@ -47,7 +48,8 @@ TEST(PeriodicOrbitMesh, RemeshKeepsThePolynomialsAndAdaptationEquidistributes) {
     o.nodes.resize(1, 121);
     const Vector t = o.nodeTimes();
     // A sharp pulse near t = 0.5: the adapted mesh must crowd there.
-    for (Eigen::Index c = 0; c < t.size(); ++c) o.nodes(0, c) = std::exp(-200.0 * (t[c] - 0.5) * (t[c] - 0.5));
+    for (Eigen::Index c = 0; c < t.size(); ++c)
+        o.nodes(0, c) = std::exp(-200.0 * (t[c] - 0.5) * (t[c] - 0.5));
     const Vector mesh = adaptedMesh(o, basis, Vector::Ones(1), 40);
     ASSERT_EQ(mesh.size(), 41);
     for (int j = 0; j < 40; ++j) ASSERT_GT(mesh[j + 1], mesh[j]);
@@ -102,8 +104,8 @@ TEST(CollocationConvergence, PeriodAndNodesConvergeAtTheCollocationOrder) {
             const double period_order = std::log2(prev.period / e.period);
             const double radius_order = std::log2(prev.radius / e.radius);
             std::cout << "ncol " << m << " ntst " << ntst << ": period error " << e.period
-                      << " (order " << period_order << "), radius error " << e.radius
-                      << " (order " << radius_order << ")\n";
+                      << " (order " << period_order << "), radius error " << e.radius << " (order "
+                      << radius_order << ")\n";
             if (e.period > 1e-12) {
                 EXPECT_GT(period_order, 2 * m - 0.3);
             }

@@ -67,10 +67,12 @@ CycleOptions alflexOptions() {
 const CycleFamily& family() {
     static const CycleFamily f = [] {
         const Roll& r = roll();
-        CycleProblem problem = test::problemFor(r.sys, "delta_a", r.hopf.parameters, 0.0, 10.0 * kDeg);
+        CycleProblem problem =
+            test::problemFor(r.sys, "delta_a", r.hopf.parameters, 0.0, 10.0 * kDeg);
         const CycleOptions o = alflexOptions();
-        return continueCycles(problem, o,
-                              startAtHopf(problem, o, r.hopf.state, r.hopf.parameters[problem.free_parameter]));
+        return continueCycles(
+            problem, o,
+            startAtHopf(problem, o, r.hopf.state, r.hopf.parameters[problem.free_parameter]));
     }();
     return f;
 }
@@ -82,18 +84,22 @@ TEST(AlflexCycles, FamilyFromTheHopfPointAtDeltaDeltaE4) {
     const Eigen::Index ip = r.sys->requireStateIndex("p");
     EXPECT_NEAR(r.hopf.parameters[ia] / kDeg, 2.163, 0.005);
     const CycleFamily& f = family();
-    std::cout << "ALFLEX cycles from HB delta_a = " << r.hopf.parameters[ia] / kDeg << " deg: "
-              << f.orbits.size() << " orbits, stop " << toString(f.stop) << " " << f.stop_detail << "\n";
-    for (std::size_t i = 0; i < f.orbits.size(); i += std::max<std::size_t>(1, f.orbits.size() / 25)) {
+    std::cout << "ALFLEX cycles from HB delta_a = " << r.hopf.parameters[ia] / kDeg
+              << " deg: " << f.orbits.size() << " orbits, stop " << toString(f.stop) << " "
+              << f.stop_detail << "\n";
+    for (std::size_t i = 0; i < f.orbits.size();
+         i += std::max<std::size_t>(1, f.orbits.size() / 25)) {
         const CycleOrbit& o = f.orbits[i];
         std::cout << "  delta_a " << o.parameter() / kDeg << " T " << o.period() << " p "
-                  << o.state_min[ip] / kDeg << ".." << o.state_max[ip] / kDeg << " " << o.stability.label
-                  << " |mu1| " << std::abs(o.multipliers[1]) << " trivial " << o.trivial_error << "\n";
+                  << o.state_min[ip] / kDeg << ".." << o.state_max[ip] / kDeg << " "
+                  << o.stability.label << " |mu1| " << std::abs(o.multipliers[1]) << " trivial "
+                  << o.trivial_error << "\n";
     }
     for (const auto& sp : f.special_points) {
         std::cout << "  " << label(sp.type) << " delta_a " << sp.orbit.parameter() / kDeg << " T "
                   << sp.orbit.period() << " p " << sp.orbit.state_min[ip] / kDeg << ".."
-                  << sp.orbit.state_max[ip] / kDeg << (sp.converged ? "" : " (not located)") << "\n";
+                  << sp.orbit.state_max[ip] / kDeg << (sp.converged ? "" : " (not located)")
+                  << "\n";
     }
     ASSERT_GT(f.orbits.size(), 5u);
     // The trivial multiplier is 1 to ~1e-9 of the largest multiplier (the condensed
@@ -122,10 +128,12 @@ namespace {
 /// The computed cycle at exactly delta_a (the family's end orbit at that bound).
 CycleOrbit cycleAt(double delta_a_deg) {
     const Roll& r = roll();
-    CycleProblem problem = test::problemFor(r.sys, "delta_a", r.hopf.parameters, 0.0, delta_a_deg * kDeg);
+    CycleProblem problem =
+        test::problemFor(r.sys, "delta_a", r.hopf.parameters, 0.0, delta_a_deg * kDeg);
     const CycleOptions o = alflexOptions();
     const CycleFamily f = continueCycles(
-        problem, o, startAtHopf(problem, o, r.hopf.state, r.hopf.parameters[problem.free_parameter]));
+        problem, o,
+        startAtHopf(problem, o, r.hopf.state, r.hopf.parameters[problem.free_parameter]));
     EXPECT_EQ(f.stop, CycleStopReason::BoundReached);
     return f.orbits.back();
 }
@@ -164,8 +172,8 @@ TEST(AlflexCycles, SimulatedSteadyOscillationsLieOnTheComputedStableCycles) {
         // 400 s: the slowest multiplier (~0.94 per period of ~2 s) has decayed to < 1e-5.
         const SimulatedRun s = simulate(delta_a, 400.0);
         std::cout << "delta_a " << delta_a << " deg: computed p " << c.state_min[ip] / kDeg << ".."
-                  << c.state_max[ip] / kDeg << ", simulated " << s.p_min / kDeg << ".." << s.p_max / kDeg
-                  << " deg/s (T " << c.period() << " s)\n";
+                  << c.state_max[ip] / kDeg << ", simulated " << s.p_min / kDeg << ".."
+                  << s.p_max / kDeg << " deg/s (T " << c.period() << " s)\n";
         EXPECT_NEAR(s.p_min, c.state_min[ip], 0.1 * kDeg);
         EXPECT_NEAR(s.p_max, c.state_max[ip], 0.1 * kDeg);
         double distance = 1e9;
@@ -185,14 +193,16 @@ TEST(AlflexCycles, AStepPastTheCycleFoldJumps) {
         if (sp.type == CycleEventType::LPC && !lpc) lpc = &sp;
     ASSERT_NE(lpc, nullptr);
     const double fold = lpc->orbit.parameter() / kDeg;
-    std::cout << "ALFLEX fold of cycles at delta_a = " << fold << " deg (T " << lpc->orbit.period() << " s)\n";
+    std::cout << "ALFLEX fold of cycles at delta_a = " << fold << " deg (T " << lpc->orbit.period()
+              << " s)\n";
     EXPECT_GT(fold, 3.0);  // the simulations: a cycle at 3 deg, a jump at 4 deg
     EXPECT_LT(fold, 4.0);
     const Eigen::Index ip = roll().sys->requireStateIndex("p");
     const SimulatedRun below = simulate(fold - 0.1, 200.0);
     const SimulatedRun above = simulate(fold + 0.1, 200.0);
     std::cout << "  step to fold - 0.1: p " << below.p_min / kDeg << ".." << below.p_max / kDeg
-              << "; fold + 0.1: p " << above.p_min / kDeg << ".." << above.p_max / kDeg << " deg/s\n";
+              << "; fold + 0.1: p " << above.p_min / kDeg << ".." << above.p_max / kDeg
+              << " deg/s\n";
     EXPECT_GT(below.p_min, 0.0);
     EXPECT_LT(above.final[ip], 0.0);
 }

@@ -63,8 +63,7 @@ TEST_P(HopfNormalFormCycles, RadiusPeriodAndMultipliersAlongTheFamily) {
         // The discrete trivial multiplier is 1 to the discretisation error (test_collocation).
         EXPECT_LT(o.trivial_error, 1e-7) << "orbit " << i;
         const double radial = std::exp(-2.0 * mu * o.period());
-        EXPECT_NEAR(o.multipliers[1].real(), radial, 1e-7 * std::max(1.0, radial))
-            << "orbit " << i;
+        EXPECT_NEAR(o.multipliers[1].real(), radial, 1e-7 * std::max(1.0, radial)) << "orbit " << i;
         EXPECT_EQ(o.stability.label, c.s < 0.0 ? "S" : "U") << "orbit " << i;
     }
     EXPECT_NEAR(std::abs(f.orbits.back().parameter()), 0.5, 1e-12);

@@ -22,7 +22,7 @@ using test::problemFor;
 // dx/dt = f, dPhi/dt = J(x) Phi: the monodromy matrix by simulation, independent of the
 // collocation factors.
 class VariationalRhs final : public OdeRhs {
-public:
+  public:
     VariationalRhs(const DynamicalSystem& s, Vector p) : s_(s), p_(std::move(p)), j_(3, 3) {}
     Eigen::Index dimension() const override { return 12; }
     void operator()(double, ConstVectorRef z, VectorRef dz) const override {
@@ -31,7 +31,7 @@ public:
         Eigen::Map<Matrix>(dz.data() + 3, 3, 3) = j_ * Eigen::Map<const Matrix>(z.data() + 3, 3, 3);
     }
 
-private:
+  private:
     const DynamicalSystem& s_;
     Vector p_;
     mutable Matrix j_;
@@ -158,7 +158,8 @@ TEST(RosslerCycles, PeriodDoublingAgreesWithVariationalEquationsAndSimulation) {
     // The doubled branch: continue to c = 3, compare its two x maxima with a simulation.
     CycleProblem doubled = problem;
     doubled.parameter_min = c_pd - 0.05;
-    const CycleFamily g = continueCycles(doubled, options, startAtPeriodDoubling(doubled, options, pd->orbit));
+    const CycleFamily g =
+        continueCycles(doubled, options, startAtPeriodDoubling(doubled, options, pd->orbit));
     ASSERT_EQ(g.stop, CycleStopReason::BoundReached) << g.stop_detail;
     const CycleOrbit& end = g.orbits.back();
     EXPECT_NEAR(end.parameter(), 3.0, 1e-12);

@@ -11,7 +11,7 @@ namespace spinscape::core::cycles {
 
 /// Basis on the local coordinate s in [0, 1] of one interval.
 class CollocationBasis {
-public:
+  public:
     /// ncol in [1, 7]; throws InputError otherwise.
     explicit CollocationBasis(int ncol);
 
@@ -29,7 +29,7 @@ public:
     /// d^ncol/ds^ncol of the interpolating polynomial has coefficient c_i on node i (constant).
     const Vector& highestDerivative() const { return highest_; }
 
-private:
+  private:
     int ncol_;
     Vector nodes_, gauss_, weights_, highest_;
     Matrix values_, derivatives_;

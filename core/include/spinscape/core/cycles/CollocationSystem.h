@@ -32,15 +32,15 @@ struct BorderRow {
 
 /// Outcome of one linear solve at an orbit.
 struct CollocationSolve {
-    bool ok = false;          ///< false: singular or non-finite
-    PeriodicOrbit newton;     ///< correction dx with J dx = -F (mesh copied)
-    PeriodicOrbit tangent;    ///< J t = e_last (the arclength row's unit right-hand side)
-    double residual = 0.0;    ///< max |F| over collocation, periodicity and border rows
-    Matrix monodromy;         ///< M at the orbit (n x n)
+    bool ok = false;        ///< false: singular or non-finite
+    PeriodicOrbit newton;   ///< correction dx with J dx = -F (mesh copied)
+    PeriodicOrbit tangent;  ///< J t = e_last (the arclength row's unit right-hand side)
+    double residual = 0.0;  ///< max |F| over collocation, periodicity and border rows
+    Matrix monodromy;       ///< M at the orbit (n x n)
 };
 
 class CollocationSystem {
-public:
+  public:
     CollocationSystem(std::shared_ptr<const DynamicalSystem> system, Eigen::Index free_parameter,
                       Vector parameters, int ncol);
 
@@ -62,8 +62,7 @@ public:
     /// Assembles the Jacobian at x with the two border rows and solves for the Newton
     /// correction and the tangent (J t = e of the second border row). Allocation per call
     /// is bounded by NTST blocks.
-    CollocationSolve solve(const PeriodicOrbit& x, const BorderRow& phase,
-                           const BorderRow& second);
+    CollocationSolve solve(const PeriodicOrbit& x, const BorderRow& phase, const BorderRow& second);
     /// The solution of the linearised collocation equations with u(0) = v0, T and lambda
     /// fixed, from the factors of the last solve() (a Floquet eigenfunction when v0 is an
     /// eigenvector of the monodromy matrix).
@@ -72,7 +71,7 @@ public:
     /// max |collocation residual| at x (no border rows).
     double collocationResidual(const PeriodicOrbit& x) const;
 
-private:
+  private:
     struct IntervalFactor {
         Matrix r;        ///< (m-1)n upper-triangular pivot block of the interior nodes
         Matrix top;      ///< pivot rows: [A C G rhs] coefficients of the interior equations

@@ -16,14 +16,14 @@
 namespace spinscape::core::cycles {
 
 struct CycleStepOutcome {
-    bool has_orbit = false;                  ///< an orbit was appended to family().orbits
+    bool has_orbit = false;                        ///< an orbit was appended to family().orbits
     CycleStopReason stop = CycleStopReason::None;  ///< set when finished
     std::size_t orbit_index = 0;
     std::size_t new_special_points = 0;
 };
 
 class CycleIterator {
-public:
+  public:
     /// Validates problem, options and start (InputError on bad input).
     CycleIterator(CycleProblem problem, CycleOptions options, CycleStart start);
     ~CycleIterator();
@@ -41,7 +41,7 @@ public:
     void setCancelFlag(const std::atomic<bool>* flag);
     void requestCancel();
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

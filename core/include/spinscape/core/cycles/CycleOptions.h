@@ -10,9 +10,9 @@
 namespace spinscape::core::cycles {
 
 struct CycleOptions {
-    int ntst = 40;  ///< mesh intervals
-    int ncol = 4;   ///< collocation points per interval (1..7)
-    double ds = 0.05;       ///< initial step, scaled arclength
+    int ntst = 40;     ///< mesh intervals
+    int ncol = 4;      ///< collocation points per interval (1..7)
+    double ds = 0.05;  ///< initial step, scaled arclength
     double ds_min = 1e-7;
     double ds_max = 1.0;
     double step_growth = 1.5;
@@ -21,8 +21,8 @@ struct CycleOptions {
     int max_steps = 500;
     /// Remesh by AUTO's equidistribution every this many orbits (0: never).
     int adapt_every = 3;
-    bool detect_events = true;  ///< LPC, PD, NS detection
-    bool locate_events = true;  ///< and location to locate_tolerance
+    bool detect_events = true;       ///< LPC, PD, NS detection
+    bool locate_events = true;       ///< and location to locate_tolerance
     double locate_tolerance = 1e-7;  ///< in scaled arclength
     int locate_max_iterations = 30;
     /// Stop with PeriodUnbounded when T exceeds this [s] (homoclinic approach); infinity:

@@ -26,7 +26,7 @@ struct CycleProblem {
 
 /// The first orbit of a family and how to leave it.
 struct CycleStart {
-    PeriodicOrbit orbit;    ///< point 0 (its mesh sets NTST; NCOL must match the options)
+    PeriodicOrbit orbit;  ///< point 0 (its mesh sets NTST; NCOL must match the options)
     /// Direction of the first step (same mesh as orbit, period and parameter included).
     /// Empty nodes: orbit is corrected at fixed parameter first and the family leaves it
     /// in the direction of increasing (direction = +1) or decreasing (-1) parameter.
@@ -44,8 +44,8 @@ struct CycleStart {
 /// the tangent Re(q e^{2 pi i t}) of the critical eigenvector q (AUTO's start: the family
 /// leaves the equilibrium with zero amplitude; the side it takes, and l1's sign, follow).
 /// Throws InputError if (x, lambda) has no complex pair near the imaginary axis.
-CycleStart startAtHopf(const CycleProblem& problem, const CycleOptions& options,
-                       const Vector& x, double lambda);
+CycleStart startAtHopf(const CycleProblem& problem, const CycleOptions& options, const Vector& x,
+                       double lambda);
 
 /// From a time history (times ascending, states n x K) at fixed parameters: the last
 /// stretch that closes on itself (the nearest return of the final state, refined to a

@@ -11,8 +11,8 @@
 namespace spinscape::core::cycles {
 
 struct PeriodicOrbit {
-    Vector mesh;    ///< NTST + 1 points, mesh[0] = 0 < ... < mesh[NTST] = 1
-    Matrix nodes;   ///< n x (NTST NCOL + 1); column j NCOL + i is node i of interval j
+    Vector mesh;             ///< NTST + 1 points, mesh[0] = 0 < ... < mesh[NTST] = 1
+    Matrix nodes;            ///< n x (NTST NCOL + 1); column j NCOL + i is node i of interval j
     double period = 0.0;     ///< T [s]
     double parameter = 0.0;  ///< the free parameter, internal units
 

@@ -18,7 +18,11 @@ CycleScales scalesFor(const CycleProblem& problem, const CycleOptions& options) 
     const continuation::Scaling s = continuation::resolveScaling(*problem.system, c);
     return {s.state, options.period_scale, s.parameter[problem.free_parameter]};
 }
-bool signChange(double a, double b) { return (a < 0.0 && b > 0.0) || (a > 0.0 && b < 0.0); }
+bool signChange(double a, double b) {
+    return (a < 0.0 && b > 0.0) || (a > 0.0 && b < 0.0);
+}
+/// Largest |mu_trivial - 1| at which PD and NS are still detected.
+constexpr double kFloquetTrust = 1e-3;
 }  // namespace
 
 struct CycleIterator::Impl {
@@ -90,12 +94,21 @@ struct CycleIterator::Impl {
     CycleStepOutcome begin();
     CycleStepOutcome advance();
     bool correctStep(double& h, CycleCorrector::Result& r);
-    void detectEvents(const CycleOrbit& before, const FloquetAnalysis& fb,
-                      const CycleOrbit& after, const FloquetAnalysis& fa, double h);
+    void detectEvents(const CycleOrbit& before, const FloquetAnalysis& fb, const CycleOrbit& after,
+                      const FloquetAnalysis& fa, double h);
     void locate(CycleEventType type, double h, double test_a, double test_b,
                 const std::function<double(const CycleCorrector::Result&)>& test);
     bool endAtBound(const CycleCorrector::Result& r);
     CycleStepOutcome checkStops(std::size_t specials_before);
+    /// The last orbit was a local minimum of the amplitude, small against the step and the
+    /// family's largest amplitude: the family passed through a Hopf point (where it would
+    /// continue as the same orbits shifted by half a period).
+    bool passedHopfPoint(const CycleOrbit& next, double h) const {
+        const std::size_t k = family.orbits.size();
+        if (k < 2 || (start.zero_amplitude && k < 3)) return false;
+        const double a0 = family.orbits[k - 2].amplitude, a1 = family.orbits[k - 1].amplitude;
+        return a1 < a0 && a1 < next.amplitude && a1 < 0.1 * amplitude_peak && a1 < 4.0 * h;
+    }
     void adaptMesh();
 };
 
@@ -104,9 +117,9 @@ CycleStepOutcome CycleIterator::Impl::begin() {
     CycleOrbit rec;
     if (start.tangent.nodes.size() == 0) {
         CycleCorrector::Result r = corrector.correct(
-            start.orbit, corrector.fixedParameter(start.orbit, start.orbit.parameter),
-            start.orbit);
-        if (!r.ok) return finish(CycleStopReason::NotConverging, "the start orbit did not converge");
+            start.orbit, corrector.fixedParameter(start.orbit, start.orbit.parameter), start.orbit);
+        if (!r.ok)
+            return finish(CycleStopReason::NotConverging, "the start orbit did not converge");
         x = r.x;
         tangent = r.tangent;
         if (start.direction < 0) tangent = combine(tangent, -2.0, tangent);
@@ -128,8 +141,8 @@ CycleStepOutcome CycleIterator::Impl::begin() {
             rec.stability = floquet.stability;
             rec.amplitude = 0.0;
         } else {
-            const CollocationSolve s = system.solve(
-                x, system.phaseRow(x), corrector.hyperplane(tangent, x));
+            const CollocationSolve s =
+                system.solve(x, system.phaseRow(x), corrector.hyperplane(tangent, x));
             r.monodromy = Matrix::Constant(x.dimension(), x.dimension(), NAN);
             if (s.ok) r.monodromy = s.monodromy;
             rec = corrector.record(r, 0.0, &floquet);
@@ -149,10 +162,11 @@ bool CycleIterator::Impl::correctStep(double& h, CycleCorrector::Result& r) {
         r = corrector.correct(predicted, corrector.hyperplane(tangent, predicted), predicted);
         if (r.ok) {
             // A tangent that turns by more than ~37 degrees means the corrector jumped.
-            const double turn = system.innerProductRow(tangent, corrector.scales().state,
-                                                       corrector.scales().period,
-                                                       corrector.scales().parameter)
-                                    .apply(r.tangent);
+            const double turn =
+                system
+                    .innerProductRow(tangent, corrector.scales().state, corrector.scales().period,
+                                     corrector.scales().parameter)
+                    .apply(r.tangent);
             if (turn > 0.8 || h <= 4.0 * options.ds_min) return true;
         }
         h *= 0.5;
@@ -173,14 +187,23 @@ CycleStepOutcome CycleIterator::Impl::advance() {
         endAtBound(r);
         return finish(CycleStopReason::BoundReached);
     }
+    if (passedHopfPoint(rec, h)) {
+        CycleOrbit& last = family.orbits.back();
+        addSpecial(CycleEventType::HB, last, false, NAN, "amplitude shrank to zero");
+        family.special_points.back().index = family.orbits.size() - 1;
+        return finish(CycleStopReason::HopfReturn, "the family returned to a Hopf point");
+    }
     if (options.detect_events && !first_segment) {
         const CycleOrbit before = family.orbits.back();  // locate() appends to orbits
         detectEvents(before, floquet, rec, fl, h);
     }
     first_segment = false;
-    if (r.iterations <= 3) ds = std::min(h * options.step_growth, options.ds_max);
-    else if (r.iterations >= 6) ds = std::max(h / options.step_growth, options.ds_min);
-    else ds = h;
+    if (r.iterations <= 3)
+        ds = std::min(h * options.step_growth, options.ds_max);
+    else if (r.iterations >= 6)
+        ds = std::max(h / options.step_growth, options.ds_min);
+    else
+        ds = h;
     x = r.x;
     tangent = r.tangent;
     floquet = fl;
@@ -197,6 +220,11 @@ void CycleIterator::Impl::detectEvents(const CycleOrbit& before, const FloquetAn
         locate(CycleEventType::LPC, h, before.parameter_tangent, after.parameter_tangent,
                [](const CycleCorrector::Result& r) { return r.tangent.parameter; });
     }
+    // Near a homoclinic orbit the multipliers reach 1e10 and more and the condensed monodromy
+    // loses the trivial multiplier: crossings of -1 or of the unit circle mean nothing there.
+    const bool trusted =
+        before.trivial_error < kFloquetTrust && after.trivial_error < kFloquetTrust;
+    if (!trusted) return;
     if (fb.n_real_below_minus_one != fa.n_real_below_minus_one &&
         signChange(fb.pd_test, fa.pd_test)) {
         locate(CycleEventType::PD, h, fb.pd_test, fa.pd_test, [](const CycleCorrector::Result& r) {
@@ -313,7 +341,8 @@ CycleIterator::CycleIterator(CycleProblem problem, CycleOptions options, CycleSt
     problem.validate();
     options.validate();
     if (start.orbit.dimension() != problem.system->stateCount() || start.orbit.ntst() < 1 ||
-        start.orbit.nodes.cols() != static_cast<Eigen::Index>(start.orbit.ntst()) * options.ncol + 1) {
+        start.orbit.nodes.cols() !=
+            static_cast<Eigen::Index>(start.orbit.ntst()) * options.ncol + 1) {
         throw InputError("cycle start: the orbit's size does not match the model and ncol");
     }
     impl_ = std::make_unique<Impl>(std::move(problem), std::move(options), std::move(start));
@@ -336,12 +365,24 @@ CycleStopReason CycleIterator::run() {
     while (!finished()) step();
     return impl_->stop;
 }
-bool CycleIterator::finished() const { return impl_->stop != CycleStopReason::None; }
-CycleStopReason CycleIterator::stopReason() const { return impl_->stop; }
-const CycleFamily& CycleIterator::family() const { return impl_->family; }
-CycleFamily CycleIterator::takeFamily() { return std::move(impl_->family); }
-void CycleIterator::setCancelFlag(const std::atomic<bool>* flag) { impl_->cancel_flag = flag; }
-void CycleIterator::requestCancel() { impl_->cancel.store(true); }
+bool CycleIterator::finished() const {
+    return impl_->stop != CycleStopReason::None;
+}
+CycleStopReason CycleIterator::stopReason() const {
+    return impl_->stop;
+}
+const CycleFamily& CycleIterator::family() const {
+    return impl_->family;
+}
+CycleFamily CycleIterator::takeFamily() {
+    return std::move(impl_->family);
+}
+void CycleIterator::setCancelFlag(const std::atomic<bool>* flag) {
+    impl_->cancel_flag = flag;
+}
+void CycleIterator::requestCancel() {
+    impl_->cancel.store(true);
+}
 
 CycleFamily continueCycles(const CycleProblem& problem, const CycleOptions& options,
                            const CycleStart& start) {

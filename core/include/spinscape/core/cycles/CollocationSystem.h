@@ -4,11 +4,12 @@
 //   sum_i l_i'(z_k) u_{j,i} - h_j T f(u(z_k), lambda) = 0   (NTST x NCOL collocation points)
 //   u(0) - u(1) = 0                                           (periodicity)
 //   two border rows: a phase condition and the pseudo-arclength (or a fixed parameter).
-// Per interval the NCOL - 1 interior nodes are eliminated by a QR of their block, then the
-// mesh values u_1..u_{NTST-1} one by one (QR of the stacked interval blocks), leaving a
+// Per interval the NCOL - 1 interior nodes are eliminated (Gaussian elimination with row
+// pivoting on their block), then the mesh values u_1..u_{NTST-1} one by one (the same on
+// the stacked pair of interval blocks), leaving a
 // dense system in (u_0, u_NTST, T, lambda): cost linear in NTST. The last stage is
 // X u_0 + Y u_NTST = ..., so the monodromy matrix is M = -Y^-1 X (product of the condensed
-// interval blocks, computed stably by orthogonal eliminations).
+// interval blocks, formed by pivoted eliminations, never as an explicit product).
 
 #include <memory>
 #include <vector>
@@ -31,15 +32,15 @@ struct BorderRow {
 
 /// Outcome of one linear solve at an orbit.
 struct CollocationSolve {
-    bool ok = false;          ///< false: singular or non-finite
-    PeriodicOrbit newton;     ///< correction dx with J dx = -F (mesh copied)
-    PeriodicOrbit tangent;    ///< J t = e_last (the arclength row's unit right-hand side)
-    double residual = 0.0;    ///< max |F| over collocation, periodicity and border rows
-    Matrix monodromy;         ///< M at the orbit (n x n)
+    bool ok = false;        ///< false: singular or non-finite
+    PeriodicOrbit newton;   ///< correction dx with J dx = -F (mesh copied)
+    PeriodicOrbit tangent;  ///< J t = e_last (the arclength row's unit right-hand side)
+    double residual = 0.0;  ///< max |F| over collocation, periodicity and border rows
+    Matrix monodromy;       ///< M at the orbit (n x n)
 };
 
 class CollocationSystem {
-public:
+  public:
     CollocationSystem(std::shared_ptr<const DynamicalSystem> system, Eigen::Index free_parameter,
                       Vector parameters, int ncol);
 
@@ -61,8 +62,7 @@ public:
     /// Assembles the Jacobian at x with the two border rows and solves for the Newton
     /// correction and the tangent (J t = e of the second border row). Allocation per call
     /// is bounded by NTST blocks.
-    CollocationSolve solve(const PeriodicOrbit& x, const BorderRow& phase,
-                           const BorderRow& second);
+    CollocationSolve solve(const PeriodicOrbit& x, const BorderRow& phase, const BorderRow& second);
     /// The solution of the linearised collocation equations with u(0) = v0, T and lambda
     /// fixed, from the factors of the last solve() (a Floquet eigenfunction when v0 is an
     /// eigenvector of the monodromy matrix).
@@ -71,7 +71,7 @@ public:
     /// max |collocation residual| at x (no border rows).
     double collocationResidual(const PeriodicOrbit& x) const;
 
-private:
+  private:
     struct IntervalFactor {
         Matrix r;        ///< (m-1)n upper-triangular pivot block of the interior nodes
         Matrix top;      ///< pivot rows: [A C G rhs] coefficients of the interior equations

@@ -170,7 +170,7 @@ struct Trim {
     double alpha_deg = 0, el_deg = 0, thrust_lbf = 0;
 };
 
-Trim trimLevel(AircraftData a, double V_fps) {
+Trim trimLevel(AircraftData a, double V_fps, double bank_rad = std::nan("")) {
     a.atmosphere = std::make_shared<StevensLewisAtmosphere>();
     a.g_mps2 = 32.17 * kFt;
     auto sys = makeAircraftSystem(std::make_shared<AircraftData>(std::move(a)), "wind8");
@@ -182,8 +182,9 @@ Trim trimLevel(AircraftData a, double V_fps) {
     p[sys->requireParameterIndex("g")] = 32.17 * kFt;
     p[sys->requireParameterIndex("thrust")] = 3000.0 * kLbf;
     TrimSpec spec;
-    spec.condition = TrimCondition::Level;
+    spec.condition = std::isnan(bank_rad) ? TrimCondition::Level : TrimCondition::Turn;
     spec.V_mps = V_fps * kFt;
+    if (!std::isnan(bank_rad)) spec.bank_rad = bank_rad;
     Trim t;
     t.r = solveTrim(makeTrimProblem(*sys, x, p, spec));
     t.alpha_deg = t.r.x[sys->requireStateIndex("alpha")] * kDegPerRad;
@@ -221,6 +222,29 @@ TEST(F16Import, PublishedLevelTrimsToTheSameDigits) {
         ++checked;
     }
     EXPECT_EQ(checked, 18);
+}
+
+// Table 3.6-3 col. 4 (xcg 0.30, 502 ft/s) at the book's bank of 1.367 rad: a level turn
+// exercises every coefficient and the gyroscopic terms. JSBSim's file cannot state the
+// engine rotor, so its import gets the built-in's 160 slug ft^2/s here to compare.
+TEST(F16Import, CoordinatedTurnOfTable363EqualsTheBuiltIn) {
+    const Trim ref = trimLevel(builtinF16(0.30), 502.0, 1.367);
+    ASSERT_TRUE(ref.r.converged()) << ref.r.reason;
+    for (const Format& f : kFormats) {
+        AircraftData a = f.load(0.30);
+        a.mass.engine_momentum_kgm2ps = builtinF16(0.30).mass.engine_momentum_kgm2ps;
+        const Trim t = trimLevel(a, 502.0, 1.367);
+        ASSERT_TRUE(t.r.converged()) << f.name << ": " << t.r.reason;
+        EXPECT_NEAR(t.alpha_deg, ref.alpha_deg, 1e-9) << f.name;
+        EXPECT_NEAR(t.el_deg, ref.el_deg, 1e-9) << f.name;
+        EXPECT_NEAR(t.thrust_lbf, ref.thrust_lbf, 1e-6) << f.name;
+        EXPECT_LT((t.r.x - ref.r.x).cwiseAbs().maxCoeff(), 1e-10) << f.name;
+        EXPECT_LT((t.r.p - ref.r.p).cwiseAbs().maxCoeff(), 1e-7) << f.name;
+        // The book's alpha 0.2485 rad (beta 4.8e-4 there; 0 here moves it by < 1e-4).
+        EXPECT_NEAR(t.alpha_deg / kDegPerRad, 0.2485, 5e-4) << f.name;
+        std::printf("[f16 import] %-7s turn at bank 1.367: alpha %.6f rad, el %.4f deg, thrust %.1f lbf\n", f.name,
+                    t.alpha_deg / kDegPerRad, t.el_deg, t.thrust_lbf);
+    }
 }
 
 TEST(F16Import, TheSameBranchAndSpecialPoints) {

@@ -35,12 +35,16 @@ int FunctionGraph::constant(double v) {
 
 int FunctionGraph::input(int slot, int column) {
     if (slot < 0 || column >= kCols) throw InputError("FunctionGraph: bad input slot " + std::to_string(slot));
+    const long long key = static_cast<long long>(slot) * 64 + column + 1;
+    for (const auto& [k, node] : inputs_)
+        if (k == key) return node;
     Node n;
     n.op = GraphOp::Input;
     n.value = slot;
     n.column = column;
     n.mask = column >= 0 ? static_cast<std::uint16_t>(1u << column) : 0;
-    return push(n);
+    inputs_.emplace_back(key, push(n));
+    return inputs_.back().second;
 }
 
 double FunctionGraph::fold(GraphOp op, double a, double b) const {
@@ -82,6 +86,9 @@ int FunctionGraph::binary(GraphOp op, int a, int b) {
     if (op == GraphOp::Mul && isConstant(a) && constantValue(a) == 1.0) return b;
     if ((op == GraphOp::Add || op == GraphOp::Sub) && isConstant(b) && constantValue(b) == 0.0) return a;
     if (op == GraphOp::Add && isConstant(a) && constantValue(a) == 0.0) return b;
+    // x^2 (drag polars, (beta/57.3)^2) as a product: std::pow costs ten times more.
+    if (op == GraphOp::Pow && isConstant(b) && constantValue(b) == 2.0) return binary(GraphOp::Mul, a, a);
+    if (op == GraphOp::Pow && isConstant(b) && constantValue(b) == 1.0) return a;
     // A zero factor (an arm or offset that is zero) removes the whole product.
     if (op == GraphOp::Mul && ((isConstant(a) && constantValue(a) == 0.0) || (isConstant(b) && constantValue(b) == 0.0)))
         return constant(0.0);

@@ -21,35 +21,46 @@ int axisIndex(const std::string& n) {
 struct Vec3 { int x, y, z; };
 
 // Wind (Tw2b) or stability (rotation by alpha) axes to body axes, as nodes.
+// The trigonometric nodes are made only when a rotation is used (body axes need none).
 struct Rotations {
     FunctionGraph& g;
-    int ca, sa, cb, sb;
-    explicit Rotations(FunctionGraph& graph)
-        : g(graph), ca(g.unary(GraphOp::Cos, g.input(kAeroAlpha))), sa(g.unary(GraphOp::Sin, g.input(kAeroAlpha))),
-          cb(g.unary(GraphOp::Cos, g.input(kAeroBeta))), sb(g.unary(GraphOp::Sin, g.input(kAeroBeta))) {}
+    int ca = -1, sa = -1, cb = -1, sb = -1;
+    explicit Rotations(FunctionGraph& graph) : g(graph) {}
+    void trig() {
+        if (ca >= 0) return;
+        ca = g.unary(GraphOp::Cos, g.input(kAeroAlpha)), sa = g.unary(GraphOp::Sin, g.input(kAeroAlpha));
+        cb = g.unary(GraphOp::Cos, g.input(kAeroBeta)), sb = g.unary(GraphOp::Sin, g.input(kAeroBeta));
+    }
     int mul(int a, int b) { return g.binary(GraphOp::Mul, a, b); }
     int add(int a, int b) { return g.binary(GraphOp::Add, a, b); }
     int sub(int a, int b) { return g.binary(GraphOp::Sub, a, b); }
     // Tw2b = [ca cb, -ca sb, -sa; sb, cb, 0; sa cb, -sa sb, ca] (wind x along V, z down).
     Vec3 windToBody(const Vec3& w) {
+        trig();
         const int x = sub(sub(mul(mul(ca, cb), w.x), mul(mul(ca, sb), w.y)), mul(sa, w.z));
         const int y = add(mul(sb, w.x), mul(cb, w.y));
         const int z = add(sub(mul(mul(sa, cb), w.x), mul(mul(sa, sb), w.y)), mul(ca, w.z));
         return {x, y, z};
     }
     Vec3 stabilityToBody(const Vec3& s) {
+        trig();
         return {sub(mul(ca, s.x), mul(sa, s.z)), s.y, add(mul(sa, s.x), mul(ca, s.z))};
     }
 };
 
 }  // namespace
 
-std::shared_ptr<const ImportedAerodynamics> buildJsbsimAerodynamics(XmlSource& xml, const XmlElement* aero,
-                                                                    const JsbsimMetrics& m,
-                                                                    const Eigen::Vector3d& arm, ImportReport report) {
+namespace {
+
+// The graph of the six coefficients; qbar_input: aero/qbar-psf is the graph's dynamic-
+// pressure input (for the proportionality check) rather than the constant 1 it is when
+// the coefficients are evaluated (then qbar S folds into constants).
+std::shared_ptr<FunctionGraph> buildGraph(XmlSource& xml, const XmlElement* aero, const JsbsimMetrics& m,
+                                          const Eigen::Vector3d& arm, ImportReport& report, bool qbar_input,
+                                          int (&outputs)[6]) {
     auto graph = std::make_shared<FunctionGraph>();
     FunctionGraph& g = *graph;
-    JsbsimFunctions fn(xml, g, m, report);
+    JsbsimFunctions fn(xml, g, m, report, qbar_input);
     // Declare every named function first, so references may come before definitions.
     std::vector<const XmlElement*> axes, tops;
     for (const XmlElement* c = aero->FirstChildElement(); c; c = c->NextSiblingElement()) {
@@ -126,13 +137,25 @@ std::shared_ptr<const ImportedAerodynamics> buildJsbsimAerodynamics(XmlSource& x
     M = {add(M.x, sub(mul(c(arm.y()), F.z), mul(c(arm.z()), F.y))),
          add(M.y, sub(mul(c(arm.z()), F.x), mul(c(arm.x()), F.z))),
          add(M.z, sub(mul(c(arm.x()), F.y), mul(c(arm.y()), F.x)))};
-    const int qS = mul(g.input(kGraphQbar), c(m.S_ft2));
+    const int qS = mul(qbar_input ? g.input(kGraphQbar) : c(1.0), c(m.S_ft2));
     auto coeff = [&](int node, double length) { return g.binary(GraphOp::Div, node, length == 1.0 ? qS : mul(qS, c(length))); };
-    const int outputs[6] = {coeff(F.x, 1.0), coeff(F.y, 1.0), coeff(F.z, 1.0),
-                            coeff(M.x, m.b_ft), coeff(M.y, m.cbar_ft), coeff(M.z, m.b_ft)};
-    auto model = std::make_shared<ImportedAerodynamics>(graph, outputs, std::move(report));
-    if (const std::string q = model->checkQbarProportional(); !q.empty())
+    const int out[6] = {coeff(F.x, 1.0), coeff(F.y, 1.0), coeff(F.z, 1.0), coeff(M.x, m.b_ft), coeff(M.y, m.cbar_ft), coeff(M.z, m.b_ft)};
+    for (int i = 0; i < 6; ++i) outputs[i] = out[i];
+    return graph;
+}
+
+}  // namespace
+
+std::shared_ptr<const ImportedAerodynamics> buildJsbsimAerodynamics(XmlSource& xml, const XmlElement* aero,
+                                                                    const JsbsimMetrics& m,
+                                                                    const Eigen::Vector3d& arm, ImportReport report) {
+    int outputs[6];
+    ImportReport scratch = report;
+    const auto check = std::make_shared<ImportedAerodynamics>(buildGraph(xml, aero, m, arm, scratch, true, outputs), outputs, scratch);
+    if (const std::string q = check->checkQbarProportional(); !q.empty())
         xml.fail(aero, q + " (every force and moment must be qbar times a coefficient)");
+    const auto graph = buildGraph(xml, aero, m, arm, report, false, outputs);
+    const auto model = std::make_shared<ImportedAerodynamics>(graph, outputs, report);
     ImportReport r = model->report();
     r.mirror_symmetric = model->checkMirror().empty();
     if (!r.mirror_symmetric) r.notes.push_back("lateral mirror symmetry not declared: " + model->checkMirror());

@@ -197,7 +197,7 @@ int JsbsimFunctions::property(const std::string& raw, const XmlElement* e) {
 int JsbsimFunctions::mapped(const std::string& name, const XmlElement* e) {
     for (const Mapping& m : mappings()) {
         if (name != m.name) continue;
-        const int node = m.build(g_, m_);
+        const int node = name == "aero/qbar-psf" && !qbar_input_ ? g_.constant(1.0) : m.build(g_, m_);
         built_[name] = node;
         report_.mapped.push_back(name + " -> " + m.meaning);
         return node;

@@ -23,8 +23,10 @@ struct JsbsimMetrics {
 
 class JsbsimFunctions {
 public:
-    JsbsimFunctions(XmlSource& xml, FunctionGraph& graph, const JsbsimMetrics& metrics, ImportReport& report)
-        : xml_(xml), g_(graph), m_(metrics), report_(report) {}
+    /// qbar_input: aero/qbar-psf is the graph's dynamic-pressure input, else the constant 1.
+    JsbsimFunctions(XmlSource& xml, FunctionGraph& graph, const JsbsimMetrics& metrics, ImportReport& report,
+                    bool qbar_input)
+        : xml_(xml), g_(graph), m_(metrics), report_(report), qbar_input_(qbar_input) {}
 
     /// Makes a named <function name="..."> available to property references.
     void declare(const XmlElement* function);
@@ -43,6 +45,7 @@ private:
     FunctionGraph& g_;
     JsbsimMetrics m_;
     ImportReport& report_;
+    bool qbar_input_;
     std::map<std::string, const XmlElement*> declared_;
     std::map<std::string, int> built_;        // named functions and mapped properties
     std::vector<std::string> building_;       // the chain being built (cycle detection)

@@ -225,7 +225,9 @@ TEST(F16Import, PublishedLevelTrimsToTheSameDigits) {
 }
 
 // Table 3.6-3 col. 4 (xcg 0.30, 502 ft/s) at the book's bank of 1.367 rad: a level turn
-// exercises every coefficient and the gyroscopic terms. JSBSim's file cannot state the
+// exercises every coefficient and the gyroscopic terms. (The book's turn itself, with its
+// bank found for psi_dot = 0.3 rad/s and its beta, is test_f16_trim's; equal trims here
+// carry that validation over.) JSBSim's file cannot state the
 // engine rotor, so its import gets the built-in's 160 slug ft^2/s here to compare.
 TEST(F16Import, CoordinatedTurnOfTable363EqualsTheBuiltIn) {
     const Trim ref = trimLevel(builtinF16(0.30), 502.0, 1.367);
@@ -240,8 +242,6 @@ TEST(F16Import, CoordinatedTurnOfTable363EqualsTheBuiltIn) {
         EXPECT_NEAR(t.thrust_lbf, ref.thrust_lbf, 1e-6) << f.name;
         EXPECT_LT((t.r.x - ref.r.x).cwiseAbs().maxCoeff(), 1e-10) << f.name;
         EXPECT_LT((t.r.p - ref.r.p).cwiseAbs().maxCoeff(), 1e-7) << f.name;
-        // The book's alpha 0.2485 rad (beta 4.8e-4 there; 0 here moves it by < 1e-4).
-        EXPECT_NEAR(t.alpha_deg / kDegPerRad, 0.2485, 5e-4) << f.name;
         std::printf("[f16 import] %-7s turn at bank 1.367: alpha %.6f rad, el %.4f deg, thrust %.1f lbf\n", f.name,
                     t.alpha_deg / kDegPerRad, t.el_deg, t.thrust_lbf);
     }

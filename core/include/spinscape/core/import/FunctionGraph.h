@@ -78,6 +78,7 @@ private:
     std::vector<Node> nodes_;
     std::vector<std::shared_ptr<const Table>> tables_;
     std::vector<std::vector<int>> table_args_;  // per tables_ entry
+    std::vector<std::pair<long long, int>> inputs_;  // (slot, column) key -> node, one node each
 };
 
 }  // namespace spinscape::core

@@ -10,7 +10,7 @@ namespace spinscape::core {
 std::string formatImportReport(const ImportReport& r) {
     std::ostringstream o;
     o.precision(6);
-    o << "imported from " << r.format << " (" << r.file << "), " << r.graph_nodes << " graph nodes, "
+    o << "imported from " << r.format << " (" << r.file << "), " << r.graph_nodes << " nodes evaluated, "
       << (r.mirror_symmetric ? "mirror-symmetric data" : "not mirror-symmetric") << "\n";
     if (r.check_cases > 0) o << "  check cases passed at load: " << r.check_cases << "\n";
     auto list = [&](const char* title, const std::vector<std::string>& items) {

@@ -33,7 +33,7 @@ struct ImportReport {
     std::vector<std::string> notes;         ///< e.g. "FCS not simulated: ..."
     int check_cases = 0;                    ///< DAVE-ML static shots passed at load
     bool mirror_symmetric = false;          ///< the data passed the lateral-mirror check
-    int graph_nodes = 0;
+    int graph_nodes = 0;                    ///< live nodes of the compiled graph
 };
 
 /// The report as indented text lines (what `describe` prints after the variables).

@@ -211,8 +211,44 @@ void FunctionGraph::evaluate(const double* inputs, double* values, double* grads
     }
 }
 
-int FunctionGraph::outsideTable(const double* values, int* axis_out) const {
-    for (size_t i = 0; i < nodes_.size(); ++i) {
+std::vector<int> FunctionGraph::program(const std::vector<int>& outputs) const {
+    std::vector<char> live(nodes_.size(), 0);
+    for (int o : outputs) live[static_cast<size_t>(o)] = 1;
+    // Children come before parents, so one backward sweep marks everything reachable.
+    for (size_t i = nodes_.size(); i-- > 0;) {
+        if (!live[i]) continue;
+        const Node& n = nodes_[i];
+        for (int c : {n.a, n.b, n.c})
+            if (c >= 0) live[static_cast<size_t>(c)] = 1;
+        if (n.op == GraphOp::Table)
+            for (int c : table_args_[static_cast<size_t>(n.table)]) live[static_cast<size_t>(c)] = 1;
+    }
+    std::vector<int> out;
+    for (size_t i = 0; i < nodes_.size(); ++i)
+        if (live[i] && nodes_[i].op != GraphOp::Const) out.push_back(static_cast<int>(i));
+    return out;
+}
+
+void FunctionGraph::initialize(double* values) const {
+    for (size_t i = 0; i < nodes_.size(); ++i)
+        if (nodes_[i].op == GraphOp::Const) values[i] = nodes_[i].value;
+}
+
+void FunctionGraph::evaluate(const double* inputs, double* values, double* grads, const std::vector<int>& program) const {
+    for (int k : program) {
+        const Node& n = nodes_[static_cast<size_t>(k)];
+        if (n.op == GraphOp::Input) {
+            values[k] = inputs[static_cast<size_t>(n.value)];
+            if (grads && n.column >= 0) grads[static_cast<size_t>(k) * kCols + static_cast<size_t>(n.column)] = 1.0;
+            continue;
+        }
+        evalNode(n, values, grads);
+    }
+}
+
+int FunctionGraph::outsideTable(const double* values, int* axis_out, const std::vector<int>& program) const {
+    for (int k : program) {
+        const size_t i = static_cast<size_t>(k);
         const Node& n = nodes_[i];
         if (n.op != GraphOp::Table) continue;
         const Table& t = *tables_[static_cast<size_t>(n.table)];

@@ -22,11 +22,13 @@ struct Scratch {
     std::vector<double> values, grads;
 };
 
-Scratch& scratchFor(unsigned long long id, int nodes, bool need_grads) {
+Scratch& scratchFor(unsigned long long id, const FunctionGraph& g, bool need_grads) {
     thread_local Scratch s;
+    const int nodes = g.size();
     if (s.owner != id) {
         s.owner = id;
         s.values.assign(static_cast<size_t>(nodes), 0.0);
+        g.initialize(s.values.data());
         s.grads.clear();
         s.grads_clean = false;
     }
@@ -51,15 +53,16 @@ ImportedAerodynamics::ImportedAerodynamics(std::shared_ptr<const FunctionGraph> 
                                            ImportReport report)
     : graph_(std::move(graph)), report_(std::move(report)), id_(g_next_id++) {
     for (int i = 0; i < 6; ++i) out_[i] = outputs[i];
-    report_.graph_nodes = graph_->size();
+    program_ = graph_->program(std::vector<int>(outputs, outputs + 6));
+    report_.graph_nodes = static_cast<int>(program_.size());
 }
 
 AeroCoefficients ImportedAerodynamics::run(const AeroState& s, const Controls& u, double qbar,
                                            AeroCoefficientGradient* grad) const {
-    Scratch& sc = scratchFor(id_, graph_->size(), grad != nullptr);
+    Scratch& sc = scratchFor(id_, *graph_, grad != nullptr);
     double in[kGraphInputCount];
     fillInputs(s, u, qbar, in);
-    graph_->evaluate(in, sc.values.data(), grad ? sc.grads.data() : nullptr);
+    graph_->evaluate(in, sc.values.data(), grad ? sc.grads.data() : nullptr, program_);
     const double* v = sc.values.data();
     if (grad) {
         for (int i = 0; i < 6; ++i) {
@@ -83,12 +86,12 @@ AeroCoefficients ImportedAerodynamics::coefficientsWithGradient(const AeroState&
 
 EvaluationFlags ImportedAerodynamics::flags(const AeroState& s, const Controls& u) const {
     EvaluationFlags f;
-    Scratch& sc = scratchFor(id_, graph_->size(), false);
+    Scratch& sc = scratchFor(id_, *graph_, false);
     double in[kGraphInputCount];
     fillInputs(s, u, 1.0, in);
-    graph_->evaluate(in, sc.values.data(), nullptr);
+    graph_->evaluate(in, sc.values.data(), nullptr, program_);
     int axis = -1;
-    const int node = graph_->outsideTable(sc.values.data(), &axis);
+    const int node = graph_->outsideTable(sc.values.data(), &axis, program_);
     if (node < 0) return f;
     const Table& t = graph_->tableOf(node);
     const auto& a = t.axis(axis);

@@ -54,9 +54,16 @@ public:
     /// row-major, ZERO-initialised by the caller once and reused), fills each node's row in
     /// its dependency columns only (other entries are never written, so they stay zero).
     void evaluate(const double* inputs, double* values, double* grads) const;
-    /// Index of a table node whose arguments (at values from evaluate) leave the table,
-    /// with the axis in axis_out, or -1.
-    int outsideTable(const double* values, int* axis_out) const;
+    /// The nodes the given outputs depend on, in evaluation order, constants left out
+    /// (folding leaves dead nodes behind, and constants need writing only once).
+    std::vector<int> program(const std::vector<int>& outputs) const;
+    /// Writes every constant's value into values (once per buffer, for program runs).
+    void initialize(double* values) const;
+    /// Evaluates the nodes of program only; values must hold the constants (initialize).
+    void evaluate(const double* inputs, double* values, double* grads, const std::vector<int>& program) const;
+    /// Index of a table node of program whose arguments (at values from evaluate) leave
+    /// the table, with the axis in axis_out, or -1.
+    int outsideTable(const double* values, int* axis_out, const std::vector<int>& program) const;
     /// The table node's table and argument nodes.
     const Table& tableOf(int node) const;
 

@@ -40,6 +40,7 @@ private:
     AeroCoefficients run(const AeroState& s, const Controls& u, double qbar, AeroCoefficientGradient* grad) const;
     std::shared_ptr<const FunctionGraph> graph_;
     int out_[6];
+    std::vector<int> program_;  // the live nodes, in order (FunctionGraph::program)
     ImportReport report_;
     unsigned long long id_;  // identifies this model's scratch buffers per thread
 };

@@ -35,12 +35,16 @@ int FunctionGraph::constant(double v) {
 
 int FunctionGraph::input(int slot, int column) {
     if (slot < 0 || column >= kCols) throw InputError("FunctionGraph: bad input slot " + std::to_string(slot));
+    const long long key = static_cast<long long>(slot) * 64 + column + 1;
+    for (const auto& [k, node] : inputs_)
+        if (k == key) return node;
     Node n;
     n.op = GraphOp::Input;
     n.value = slot;
     n.column = column;
     n.mask = column >= 0 ? static_cast<std::uint16_t>(1u << column) : 0;
-    return push(n);
+    inputs_.emplace_back(key, push(n));
+    return inputs_.back().second;
 }
 
 double FunctionGraph::fold(GraphOp op, double a, double b) const {
@@ -82,6 +86,9 @@ int FunctionGraph::binary(GraphOp op, int a, int b) {
     if (op == GraphOp::Mul && isConstant(a) && constantValue(a) == 1.0) return b;
     if ((op == GraphOp::Add || op == GraphOp::Sub) && isConstant(b) && constantValue(b) == 0.0) return a;
     if (op == GraphOp::Add && isConstant(a) && constantValue(a) == 0.0) return b;
+    // x^2 (drag polars, (beta/57.3)^2) as a product: std::pow costs ten times more.
+    if (op == GraphOp::Pow && isConstant(b) && constantValue(b) == 2.0) return binary(GraphOp::Mul, a, a);
+    if (op == GraphOp::Pow && isConstant(b) && constantValue(b) == 1.0) return a;
     // A zero factor (an arm or offset that is zero) removes the whole product.
     if (op == GraphOp::Mul && ((isConstant(a) && constantValue(a) == 0.0) || (isConstant(b) && constantValue(b) == 0.0)))
         return constant(0.0);
@@ -204,8 +211,44 @@ void FunctionGraph::evaluate(const double* inputs, double* values, double* grads
     }
 }
 
-int FunctionGraph::outsideTable(const double* values, int* axis_out) const {
-    for (size_t i = 0; i < nodes_.size(); ++i) {
+std::vector<int> FunctionGraph::program(const std::vector<int>& outputs) const {
+    std::vector<char> live(nodes_.size(), 0);
+    for (int o : outputs) live[static_cast<size_t>(o)] = 1;
+    // Children come before parents, so one backward sweep marks everything reachable.
+    for (size_t i = nodes_.size(); i-- > 0;) {
+        if (!live[i]) continue;
+        const Node& n = nodes_[i];
+        for (int c : {n.a, n.b, n.c})
+            if (c >= 0) live[static_cast<size_t>(c)] = 1;
+        if (n.op == GraphOp::Table)
+            for (int c : table_args_[static_cast<size_t>(n.table)]) live[static_cast<size_t>(c)] = 1;
+    }
+    std::vector<int> out;
+    for (size_t i = 0; i < nodes_.size(); ++i)
+        if (live[i] && nodes_[i].op != GraphOp::Const) out.push_back(static_cast<int>(i));
+    return out;
+}
+
+void FunctionGraph::initialize(double* values) const {
+    for (size_t i = 0; i < nodes_.size(); ++i)
+        if (nodes_[i].op == GraphOp::Const) values[i] = nodes_[i].value;
+}
+
+void FunctionGraph::evaluate(const double* inputs, double* values, double* grads, const std::vector<int>& program) const {
+    for (int k : program) {
+        const Node& n = nodes_[static_cast<size_t>(k)];
+        if (n.op == GraphOp::Input) {
+            values[k] = inputs[static_cast<size_t>(n.value)];
+            if (grads && n.column >= 0) grads[static_cast<size_t>(k) * kCols + static_cast<size_t>(n.column)] = 1.0;
+            continue;
+        }
+        evalNode(n, values, grads);
+    }
+}
+
+int FunctionGraph::outsideTable(const double* values, int* axis_out, const std::vector<int>& program) const {
+    for (int k : program) {
+        const size_t i = static_cast<size_t>(k);
         const Node& n = nodes_[i];
         if (n.op != GraphOp::Table) continue;
         const Table& t = *tables_[static_cast<size_t>(n.table)];

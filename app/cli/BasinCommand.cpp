@@ -6,11 +6,15 @@
 #include <filesystem>
 #include <sstream>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "cli/Command.h"
 #include "cli/ModelOptions.h"
+#include "cli/RunRecord.h"
+#include "cli/StartOptions.h"
 #include "spinscape/core/Error.h"
+#include "spinscape/core/analysis/Discovery.h"
 #include "spinscape/core/io/AtomicFile.h"
 #include "spinscape/core/models/ModelRegistry.h"
 #include "spinscape/core/simulation/Basin.h"
@@ -40,6 +44,10 @@ Grid and runs:
   --equilibrium LABEL:NAME=V,NAME=V,...
                          a known equilibrium (states in display units, unnamed states from
                          the base state); repeatable
+  --equilibrium [LABEL:]FILE#SEL
+                         or a point of an earlier result, e.g. roll:branch.json#EP,delta_a=20
+                         (selectors: docs/pipeline.md); the first one's parameters come along
+                         unless --set gives them, and each must be an equilibrium there
   --find-equilibria N    add the equilibria found by N multi-start Newton solves at the base
                          parameters (labelled eq0, eq1, ...)
   --distance-tol D       final state within D (display units) of an equilibrium (default 0.5)
@@ -83,6 +91,49 @@ core::KnownEquilibrium parseEquilibrium(const std::string& text, const core::Dyn
     return e;
 }
 
+/// "[LABEL:]FILE#SEL" split into label and reference; nullopt for LABEL:NAME=V,... texts.
+std::optional<std::pair<std::string, std::string>> equilibriumReference(const std::string& text) {
+    const auto colon = text.find(':');
+    const std::string label = colon == std::string::npos ? "" : text.substr(0, colon);
+    const bool plain = std::all_of(label.begin(), label.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+    if (colon != std::string::npos && plain && core::looksLikeResultReference(text.substr(colon + 1)))
+        return std::pair{label, text.substr(colon + 1)};
+    if (core::looksLikeResultReference(text)) {
+        // No label: the selector (or the file name) with CSV-safe characters.
+        const core::ResultReference r = core::splitResultReference(text);
+        std::string name = r.selector.empty() ? std::filesystem::path(r.file).stem().string() : r.selector;
+        for (char& c : name)
+            if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.') c = '_';
+        return std::pair{name, text};
+    }
+    return std::nullopt;
+}
+
+/// Known equilibria named by result points. The first brings its parameters (unless --set
+/// gave them); every one must be an equilibrium at the basin's parameters, or the basin
+/// would look for an attractor that is not there.
+nlohmann::json equilibriaFromResults(const Arguments& a, const ModelSelection& m, core::BasinJob& job) {
+    nlohmann::json records = nlohmann::json::array();
+    const core::Vector scale = core::analysis::displayScale(*m.system);
+    for (const auto& text : a.values("equilibrium")) {
+        const auto ref = equilibriumReference(text);
+        if (!ref) continue;
+        const ResultStart from = startFromResult("--equilibrium", ref->second, *m.system, m.state, job.parameters, m.assigned);
+        if (records.empty()) job.parameters = from.parameters;
+        core::Vector f(m.system->stateCount());
+        m.system->evaluate(from.state, job.parameters, f);
+        const double residual = f.cwiseQuotient(scale).norm();
+        if (!(residual <= 1e-6))
+            throw InputError("--equilibrium " + text + ": " + from.point.describe() +
+                             " is not an equilibrium at the basin's parameters (|f| = " + std::to_string(residual) +
+                             " in display units): pick a point at the same parameters");
+        job.classifier.equilibria.push_back({ref->first, from.state});
+        records.push_back(from.record);
+        records.back()["label"] = ref->first;
+    }
+    return records;
+}
+
 std::vector<OptionSpec> basinSpecs() {
     auto specs = modelOptionSpecs();
     for (const char* o : {"x", "y", "duration", "integrator", "dt", "find-equilibria", "distance-tol",
@@ -92,9 +143,14 @@ std::vector<OptionSpec> basinSpecs() {
     return specs;
 }
 
-void writeOutputs(const Arguments& a, const core::BasinResult& r, const core::DynamicalSystem& s) {
+void writeOutputs(const Arguments& a, const core::BasinResult& r, const core::DynamicalSystem& s,
+                  nlohmann::json run = nullptr) {
     if (auto f = a.value("output")) core::writeBasinCsv(*f, r, s);
-    if (auto f = a.value("json")) core::writeFileAtomically(*f, core::toJson(r, s).dump(1) + "\n");
+    if (auto f = a.value("json")) {
+        nlohmann::json j = core::toJson(r, s);
+        if (!run.is_null()) j["run"] = std::move(run);
+        core::writeFileAtomically(*f, j.dump(1) + "\n");
+    }
     std::vector<size_t> counts(r.labels.size(), 0);
     for (const auto& c : r.cells)
         if (c.label >= 0) ++counts[static_cast<size_t>(c.label)];
@@ -104,7 +160,7 @@ void writeOutputs(const Arguments& a, const core::BasinResult& r, const core::Dy
         if (counts[k]) std::cout << "  " << r.labels[k] << ": " << counts[k] << "\n";
 }
 
-core::BasinJob jobFromOptions(const Arguments& a, const ModelSelection& m) {
+core::BasinJob jobFromOptions(const Arguments& a, const ModelSelection& m, nlohmann::json& starts) {
     core::BasinJob job;
     job.model = m.model;
     job.formulation = m.formulation;
@@ -116,13 +172,14 @@ core::BasinJob jobFromOptions(const Arguments& a, const ModelSelection& m) {
     if (auto i = a.value("integrator")) job.integrator.kind = core::parseIntegratorKind(*i, "--integrator");
     job.integrator.dt = a.number("dt", 0.01);
     job.classifier.distance_tol = a.number("distance-tol", job.classifier.distance_tol);
+    starts = equilibriaFromResults(a, m, job);
     for (const auto& text : a.values("equilibrium"))
-        job.classifier.equilibria.push_back(parseEquilibrium(text, *m.system, m.state));
+        if (!equilibriumReference(text)) job.classifier.equilibria.push_back(parseEquilibrium(text, *m.system, m.state));
     if (a.has("find-equilibria")) {
         core::MultiStartOptions o;
         o.starts = a.integer("find-equilibria", 64);
         int k = 0;
-        for (const auto& f : core::multiStartEquilibria(*m.system, m.parameters, o)) {
+        for (const auto& f : core::multiStartEquilibria(*m.system, job.parameters, o)) {
             const std::string label = "eq" + std::to_string(k++);
             job.classifier.equilibria.push_back({label, f.result.x});
             // Mirror images are merged by the search; a basin needs both (label eqN_mirror).
@@ -174,12 +231,14 @@ int mergeResults(const Arguments& a) {
 }
 
 int runBasinCommand(const std::vector<std::string>& args) {
+    const RunClock clock;
     const Arguments a(args, basinSpecs(), "basin");
     if (a.has("merge")) return mergeResults(a);
     for (const char* o : {"output", "json", "write-job"})
         if (auto f = a.value(o)) core::checkWritable(*f);
     std::shared_ptr<const core::DynamicalSystem> system;
     core::BasinJob job;
+    nlohmann::json run = runRecord("basin", args, "", "", a.values("set"));
     if (auto file = a.value("job")) {
         const auto j = core::readJsonFile(*file);
         const std::string model = j.value("model", "");
@@ -189,7 +248,9 @@ int runBasinCommand(const std::vector<std::string>& args) {
     } else {
         const ModelSelection m = selectModel(a);
         system = m.system;
-        job = jobFromOptions(a, m);
+        nlohmann::json starts;
+        job = jobFromOptions(a, m, starts);
+        run["equilibria"] = std::move(starts);
     }
     if (auto out = a.value("write-job")) {
         if (auto c = a.value("chunks")) {
@@ -215,7 +276,10 @@ int runBasinCommand(const std::vector<std::string>& args) {
         }
     };
     const core::BasinResult result = core::runBasin(*system, job, a.integer("threads", 0), progress);
-    writeOutputs(a, result, *system);
+    run["model"] = job.model;
+    run["formulation"] = job.formulation;
+    run["compute_seconds"] = clock.seconds();
+    writeOutputs(a, result, *system, std::move(run));
     return result.cancelled ? 1 : 0;
 }
 

@@ -1,13 +1,14 @@
 #include "cli/ContinuationCli.h"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "cli/ModelOptions.h"
+#include "cli/RunRecord.h"
+#include "cli/StartOptions.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/analysis/Discovery.h"
-#include "spinscape/core/continuation/ResultIO.h"
 #include "spinscape/core/io/AtomicFile.h"
 #include "spinscape/core/models/ModelRegistry.h"
 #include "spinscape/core/trim/TrimConditions.h"
@@ -28,7 +29,8 @@ std::string shortNumber(double v) {
 LoadedSystem loadSystem(const Arguments& args) {
     // The same loading and --set checks (names, units, ranges) as every other model command.
     ModelSelection m = selectModel(args);
-    return {std::move(m.system), m.model, m.formulation, m.parameters, m.state, args.values("set")};
+    return {std::move(m.system), m.model,  m.formulation,      m.parameters,
+            m.state,             args.values("set"), m.assigned};
 }
 
 ParameterRange parseParameterRange(const core::DynamicalSystem& system, const std::string& text,
@@ -93,72 +95,73 @@ cont::ContinuationOptions continuationOptionsFrom(const Arguments& args) {
     return o;
 }
 
+const char* const kStartHelp =
+    "  --start S              trivial|default (the model's default state), trim (an equilibrium\n"
+    "                         at the given parameters; with --condition C that flight\n"
+    "                         condition's trim), or a point of an earlier result,\n"
+    "                         FILE[#SELECTOR]: a trim, continue, curve or simulate result, e.g.\n"
+    "                         t.json, branch.json#HB1, branch.json#delta_e=-14, h.csv#t=12.5\n"
+    "                         (selectors: docs/pipeline.md), or inline JSON '{\"state\":\n"
+    "                         {\"alpha\": 5}}'. The point's parameters come along unless --set\n"
+    "                         gives them. Not an equilibrium: Newton-corrected, and said.\n";
+
 namespace {
 
-/// A state from a JSON file: a results file's special point ("special_points"[N], FILE#N)
-/// or {"state": {"name": display value, ...}} (missing names keep the default).
-Vector stateFromFile(const LoadedSystem& l, const std::string& spec) {
-    std::string path = spec;
-    std::size_t index = 0;
-    if (const auto hash = spec.rfind('#'); hash != std::string::npos) {
-        path = spec.substr(0, hash);
-        index = static_cast<std::size_t>(parseNumber(spec.substr(hash + 1), "--start " + spec + " point"));
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+// --start trim: with --condition the flight condition the options describe; without it an
+// equilibrium at the given parameters, which holds no state, so a state set on the command
+// line (e.g. V=500) is refused rather than silently trimmed away.
+StartPoint trimStart(const LoadedSystem& l, const Arguments& args) {
+    core::TrimSpec spec;
+    if (args.has("condition")) {
+        spec = trimSpecFrom(args, *l.system, l.state, contains(l.assigned, "V"), "equilibrium");
+    } else {
+        for (const auto& v : l.system->states())
+            if (contains(l.assigned, v.name))
+                throw InputError("--start trim: --set " + v.name + " is a state, which an equilibrium trim does "
+                                 "not hold; give --condition level (climb, turn, roll) to trim that flight "
+                                 "condition, or --start default to start from the state as set");
     }
-    std::ifstream in(path);
-    if (!in) throw InputError("--start: cannot read '" + path + "' (give trivial, trim or a JSON file)");
-    nlohmann::json j;
-    try {
-        in >> j;
-    } catch (const std::exception& e) {
-        throw InputError("--start " + path + ": malformed JSON: " + e.what());
-    }
-    if (j.contains("special_points")) {
-        const auto& sps = j["special_points"];
-        if (!sps.is_array() || index >= sps.size())
-            throw InputError(path + ": /special_points/" + std::to_string(index) + " does not exist");
-        return cont::specialPointFromJson(sps[index], path + ": /special_points/" + std::to_string(index)).state;
-    }
-    if (!j.contains("state") || !j["state"].is_object())
-        throw InputError(path + ": expected \"special_points\" or a \"state\" object");
-    Vector x = l.state;
-    for (const auto& [name, value] : j["state"].items()) {
-        const auto i = l.system->stateIndex(name);
-        if (!i) throw InputError(path + ": /state/" + name + ": not a state of " + l.system->name());
-        if (!value.is_number()) throw InputError(path + ": /state/" + name + ": not a number");
-        x[*i] = l.system->states()[static_cast<std::size_t>(*i)].fromDisplay(value.get<double>());
-    }
-    return x;
+    const core::TrimResult t = core::trim(*l.system, l.state, l.parameters, spec);
+    if (!t.converged()) throw InputError("--start trim: trim did not converge (" + t.reason + ")");
+    StartPoint s{t.x, t.p, "start: trim (" + t.condition + ")", {{"option", "--start"}, {"reference", "trim"}}};
+    s.record["condition"] = core::toString(spec.condition);
+    s.record["residual_norm"] = t.residual_norm;
+    s.record.update(startValues(*l.system, t.x, t.p));
+    return s;
 }
 
 }  // namespace
 
-Vector startState(const LoadedSystem& l, const Vector& p, const std::string& start, std::string& note) {
-    Vector x;
+StartPoint startPoint(const LoadedSystem& l, const Arguments& args, const std::string& start) {
     if (start == "trivial" || start == "default") {
-        x = l.state;
-    } else if (start == "trim") {
-        core::TrimSpec spec;  // equilibrium at the given parameters, from the default state
-        const core::TrimResult t = core::trim(*l.system, l.state, p, spec);
-        if (!t.converged()) throw InputError("--start trim: trim did not converge (" + t.reason + ")");
-        x = t.x;
-        note = "start: trim (" + t.condition + ")";
-        return x;
-    } else {
-        x = stateFromFile(l, start);
+        StartPoint s{l.state, l.parameters, "", {{"option", "--start"}, {"reference", start}}};
+        s.record.update(startValues(*l.system, l.state, l.parameters));
+        return s;
     }
+    if (start == "trim") return trimStart(l, args);
+    if (!core::looksLikeResultReference(start))
+        throw InputError("--start: '" + start + "' is not trivial, default, trim, FILE[#SELECTOR] or inline JSON");
+    ResultStart r = startFromResult("--start", start, *l.system, l.state, l.parameters, l.assigned);
+    return {r.state, r.parameters, "start: " + r.point.describe(), r.record};
+}
+
+Vector equilibriumStart(const LoadedSystem& l, const Vector& x, const Vector& p, const std::string& start,
+                        std::string& note) {
     Vector f(l.system->stateCount());
     l.system->evaluate(x, p, f);
     const Vector scale = core::analysis::displayScale(*l.system);
-    if (f.cwiseQuotient(scale).norm() <= 1e-8) {
-        note.clear();  // nothing to say: the start is an equilibrium as given
-        return x;
-    }
+    if (f.cwiseQuotient(scale).norm() <= 1e-8) return x;  // an equilibrium as given
     const auto r = core::analysis::equilibriumFrom(*l.system, x, p);
     if (!r.converged)
         throw InputError("--start " + start + ": not an equilibrium at the given parameters and Newton "
                          "did not converge from it (try --start FILE with a closer state)");
-    note = "start: " + start + " state was not an equilibrium; Newton-corrected by " +
-           shortNumber((r.state - x).cwiseQuotient(scale).norm()) + " (display units)";
+    note += std::string(note.empty() ? "" : "; ") + "start: " + start +
+            " state was not an equilibrium; Newton-corrected by " +
+            shortNumber((r.state - x).cwiseQuotient(scale).norm()) + " (display units)";
     return r.state;
 }
 
@@ -191,8 +194,7 @@ std::string describeSpecialPoint(const core::DynamicalSystem& s, const cont::Spe
 
 nlohmann::json runRecord(const std::string& command, const std::vector<std::string>& args,
                          const LoadedSystem& l) {
-    return {{"command", command}, {"args", args}, {"model", l.model},
-            {"formulation", l.formulation}, {"sets", l.sets}};
+    return runRecord(command, args, l.model, l.formulation, l.sets);
 }
 
 }  // namespace spinscape::app

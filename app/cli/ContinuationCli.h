@@ -23,6 +23,7 @@ struct LoadedSystem {
     core::Vector parameters;  ///< defaults with --set applied, internal units
     core::Vector state;       ///< default state with --set applied, internal units
     std::vector<std::string> sets;  ///< the --set texts
+    std::vector<std::string> assigned;  ///< names the command line gave a value
 };
 
 /// --model NAME|FILE, --formulation F, --set NAME=VALUE (parameters or states, display units).
@@ -43,10 +44,25 @@ extern const char* const kContinuationOptionsHelp;
 /// --method, --ds, --ds-min, --ds-max, --max-steps, --tolerance, --detection, --scaling.
 core::continuation::ContinuationOptions continuationOptionsFrom(const Arguments& args);
 
-/// --start trivial|default|trim|FILE[#N]: the start state at the given parameters, corrected
-/// by Newton when it is not an equilibrium; `note` says what was done (for the summary).
-core::Vector startState(const LoadedSystem& loaded, const core::Vector& parameters,
-                        const std::string& start, std::string& note);
+/// Where `--start S` puts the start, before any correction.
+struct StartPoint {
+    core::Vector state, parameters;  ///< internal units
+    std::string note;                ///< what was done, for the summary ("" = nothing to say)
+    nlohmann::json record;           ///< provenance, written as "start" in the run record
+};
+/// --start trivial|default|trim|FILE[#SELECTOR]|inline JSON: a result's point brings its
+/// parameters unless --set gave them; trim with --condition performs that flight condition's
+/// trim (its solved parameters come along); trim without --condition refuses states set on
+/// the command line, which an equilibrium trim would not hold.
+StartPoint startPoint(const LoadedSystem& loaded, const Arguments& args, const std::string& start);
+/// The --start help lines shared by `continue` and `map`.
+extern const char* const kStartHelp;
+
+/// The state as given when it is an equilibrium at the parameters, else corrected by Newton
+/// (said in `note`); InputError when Newton does not converge.
+core::Vector equilibriumStart(const LoadedSystem& loaded, const core::Vector& state,
+                              const core::Vector& parameters, const std::string& start,
+                              std::string& note);
 
 /// Fails before any computation if an output path cannot be written.
 void checkOutputs(const Arguments& args, const std::vector<std::string>& options);
@@ -56,7 +72,7 @@ std::string describeSpecialPoint(const core::DynamicalSystem& system,
                                  const core::continuation::SpecialPoint& point,
                                  Eigen::Index free_parameter, Eigen::Index shown_state = -1);
 
-/// {"command", "args", "model", "formulation", "sets"}: written as "run" in the JSON results.
+/// RunRecord.h's record for this model: written as "run" in the JSON results.
 nlohmann::json runRecord(const std::string& command, const std::vector<std::string>& args,
                          const LoadedSystem& loaded);
 

@@ -7,6 +7,8 @@
 
 #include "cli/Command.h"
 #include "cli/ContinuationCli.h"
+#include "cli/RunRecord.h"
+#include "cli/StartOptions.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/analysis/BranchDiscovery.h"
 #include "spinscape/core/analysis/SurfaceIO.h"
@@ -26,10 +28,6 @@ const char* const kHelp =
     "One-parameter continuation of equilibria f(x, NAME) = 0 from a start point, with\n"
     "stability (S/U/L labels) and special points (LP, HB, BP, EP) at every point.\n\n"
     "  --free NAME=LO:HI      the free parameter and its range (display units)\n"
-    "  --start S              trivial|default (the model's default state), trim (equilibrium\n"
-    "                         trim from the default state), FILE.json (a results file: its\n"
-    "                         first special point, FILE.json#N for the N-th; or {\"state\":\n"
-    "                         {name: value}}). Not an equilibrium: Newton-corrected, and said.\n"
     "  --both                 continue in both directions from the start (else increasing)\n"
     "  --switch               switch branches at every BP found; include those branches\n"
     "  --discover             also search for disconnected branches: multi-start Newton and\n"
@@ -37,7 +35,8 @@ const char* const kHelp =
     "  --starts N             random starts per search value (default 64)\n"
     "  --output FILE.csv      one row per point: parameters, states (name[unit]), stability\n"
     "  --special FILE.json    branches, special points, options and this run (reproducible)\n"
-    "  --show STATE           state shown in the summary (default: the first state)\n";
+    "  --show STATE           state shown in the summary (default: the first state)\n"
+    "Start:\n";
 
 const char* const kExample =
     "\nExample:\n"
@@ -46,6 +45,7 @@ const char* const kExample =
 
 std::vector<OptionSpec> specs() {
     auto s = continuationOptionSpecs();
+    for (OptionSpec o : trimConditionSpecs()) s.push_back(o);
     for (OptionSpec o : std::vector<OptionSpec>{{"free"}, {"start"}, {"both", false}, {"switch", false},
                                                 {"discover", false}, {"starts"}, {"output"},
                                                 {"special"}, {"show"}})
@@ -73,6 +73,7 @@ std::string summary(const core::DynamicalSystem& sys, const std::vector<cont::Br
 }
 
 int run(const std::vector<std::string>& argv) {
+    const RunClock clock;
     const Arguments args(argv, specs(), "continue");
     if (!args.positionals().empty())
         throw InputError("unexpected argument '" + args.positionals().front() + "' (see --help)");
@@ -83,15 +84,15 @@ int run(const std::vector<std::string>& argv) {
     const auto& sys = *loaded.system;
     const ParameterRange free = parseParameterRange(sys, args.required("free"), "--free");
     const cont::ContinuationOptions options = continuationOptionsFrom(args);
-    Vector p = loaded.parameters;
-    std::string note;
+    const std::string start = args.value("start").value_or("trivial");
+    const StartPoint from = startPoint(loaded, args, start);
+    Vector p = from.parameters;
+    std::string note = from.note;
     if (p[free.index] < free.min || p[free.index] > free.max) {
         p[free.index] = std::clamp(p[free.index], free.min, free.max);
-        note = free.name + " started at the range end; ";
+        note += std::string(note.empty() ? "" : "; ") + free.name + " started at the range end";
     }
-    std::string start_note;
-    const Vector x0 = startState(loaded, p, args.value("start").value_or("trivial"), start_note);
-    note += start_note;
+    const Vector x0 = equilibriumStart(loaded, from.state, p, start, note);
     Eigen::Index shown = 0;
     if (auto s = args.value("show")) shown = sys.requireStateIndex(*s);
 
@@ -130,6 +131,8 @@ int run(const std::vector<std::string>& argv) {
                             {"max", sys.parameters()[static_cast<std::size_t>(free.index)].toDisplay(free.max)}};
         j["run"]["branch_origins"] = origins;
         j["run"]["note"] = note;
+        j["run"]["start"] = from.record;
+        j["run"]["compute_seconds"] = clock.seconds();
         an::writeJson(*sp, j);
     }
     // One line: the summary, then what was done to the start (if anything).
@@ -138,7 +141,9 @@ int run(const std::vector<std::string>& argv) {
 }
 
 const RegisterCommand registration({"continue", "one-parameter continuation of equilibria (branches, stability, LP/HB/BP)",
-                                    std::string(kHelp) + kContinuationOptionsHelp + kExample, run});
+                                    std::string(kHelp) + kStartHelp + kTrimConditionHelp + "Model and continuation:\n" +
+                                        kContinuationOptionsHelp + kExample,
+                                    run});
 
 }  // namespace
 }  // namespace spinscape::app

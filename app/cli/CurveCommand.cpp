@@ -7,6 +7,8 @@
 
 #include "cli/Command.h"
 #include "cli/ContinuationCli.h"
+#include "cli/RunRecord.h"
+#include "cli/StartOptions.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/analysis/SurfaceIO.h"
 #include "spinscape/core/continuation/CurveIterator.h"
@@ -20,14 +22,18 @@ using core::Vector;
 namespace cont = core::continuation;
 
 const char* const kHelp =
-    "Usage: spinscape curve --from RESULT.json (--point N | --label LP|HB [--index K])\n"
-    "                       --free NAME=LO:HI --output CURVE.csv [options]\n\n"
+    "Usage: spinscape curve --from RESULT.json#SELECTOR --free NAME=LO:HI --output CURVE.csv\n"
+    "                       [options]\n\n"
     "Continues a fold (LP) or Hopf (HB) point of a saved result (the --special file of\n"
     "`spinscape continue`) in two parameters: the branch's own and NAME, reporting the\n"
     "codimension-two points on the curve (CP, BT, GH, ZH).\n\n"
-    "  --from FILE.json       results of `spinscape continue` (its \"run\" record names the model)\n"
-    "  --point N              the N-th entry of the file's special_points (0-based)\n"
-    "  --label LP|HB          or the K-th (--index, default 0) special point with this label\n"
+    "  --from FILE.json#SEL   an LP or HB point of a `spinscape continue` result, e.g.\n"
+    "                         special.json#LP1, special.json#HB2, special.json#3 (its N-th\n"
+    "                         special point), special.json#LP,delta_e=5 (the LP nearest\n"
+    "                         delta_e = 5); selectors: docs/pipeline.md. The file's \"run\"\n"
+    "                         record names the model (found from any folder)\n"
+    "  --point N              the same as FILE.json#N (0-based)\n"
+    "  --label LP|HB          the same as FILE.json#LPk with k = --index K + 1 (default K 0)\n"
     "  --free NAME=LO:HI      the second free parameter and its range (display units)\n"
     "  --first NAME=LO:HI     range of the branch's parameter (default: the range of the run)\n"
     "  --output FILE.csv      one row per curve point (parameters, states, frequency, kappa,\n"
@@ -37,7 +43,7 @@ const char* const kHelp =
 
 const char* const kExample =
     "\nExample:\n"
-    "  spinscape curve --from special.json --label LP --free delta_e=-10:10 \\\n"
+    "  spinscape curve --from special.json#LP1 --free delta_e=-10:10 \\\n"
     "      --output curve.csv --special curve-special.json\n";
 
 std::vector<OptionSpec> specs() {
@@ -60,32 +66,25 @@ nlohmann::json readJson(const std::string& path) {
     }
 }
 
-/// The chosen special point's index in /special_points.
-std::size_t chooseIndex(const Arguments& args, const nlohmann::json& sps, const std::string& path) {
-    if (args.has("point") == args.has("label"))
-        throw InputError("give exactly one of --point N and --label LP|HB");
-    if (args.has("point")) {
-        const int n = args.integer("point", 0);
-        if (n < 0 || static_cast<std::size_t>(n) >= sps.size())
-            throw InputError("--point " + std::to_string(n) + ": " + path + " has " +
-                             std::to_string(sps.size()) + " special points");
-        return static_cast<std::size_t>(n);
-    }
+/// The selector: FILE#SELECTOR, or the older --point N / --label L [--index K] spelled as one.
+std::string chooseSelector(const Arguments& args, const std::string& given) {
+    if (args.has("point") && args.has("label")) throw InputError("give one of --point N and --label LP|HB");
+    if (!given.empty() && (args.has("point") || args.has("label")))
+        throw InputError("--from: the point is named twice (FILE#" + given + " and --point/--label)");
+    if (args.has("point")) return std::to_string(args.integer("point", 0));
+    if (!args.has("label")) return given;
     const std::string label = *args.value("label");
     if (label != "LP" && label != "HB") throw InputError("--label: '" + label + "' must be LP or HB");
     const int k = args.integer("index", 0);
-    int seen = 0;
-    for (std::size_t i = 0; i < sps.size(); ++i)
-        if (sps[i].is_object() && sps[i].value("type", std::string()) == label && seen++ == k) return i;
-    throw InputError("--label " + label + " --index " + std::to_string(k) + ": " + path + " has " +
-                     std::to_string(seen) + " " + label + " points");
+    if (k < 0) throw InputError("--index: must be >= 0");
+    return label + std::to_string(k + 1);
 }
 
 /// Builds a fake argument list for loadSystem from the file's run record and overrides.
 LoadedSystem systemFor(const Arguments& args, const nlohmann::json& j, const std::string& path) {
     std::vector<std::string> a;
     if (auto m = args.value("model")) a = {"--model", *m};
-    else if (j.contains("run") && j["run"].contains("model")) a = {"--model", j["run"]["model"].get<std::string>()};
+    else if (j.contains("run") && j["run"].contains("model")) a = {"--model", recordedModel(j["run"], path)};
     else throw InputError("--from " + path + ": no /run/model recorded; give --model");
     if (auto f = args.value("formulation")) a.insert(a.end(), {"--formulation", *f});
     else if (!args.has("model") && j["run"].contains("formulation"))
@@ -94,25 +93,32 @@ LoadedSystem systemFor(const Arguments& args, const nlohmann::json& j, const std
 }
 
 int run(const std::vector<std::string>& argv) {
+    const RunClock clock;
     const Arguments args(argv, specs(), "curve");
     if (!args.positionals().empty())
         throw InputError("unexpected argument '" + args.positionals().front() + "' (see --help)");
-    const std::string path = args.required("from");
+    if (args.has("set"))
+        throw InputError("--set: a curve starts at its point's own parameters (set them in the `continue` run)");
+    const core::ResultReference ref = core::splitResultReference(args.required("from"));
+    if (ref.inline_json) throw InputError("--from: give a result file of `spinscape continue` (FILE.json#LP1)");
+    const std::string path = ref.file;
     if (!args.has("output") && !args.has("special"))
         throw InputError("give --output FILE.csv and/or --special FILE.json");
     checkOutputs(args, {"output", "special"});
     const nlohmann::json j = readJson(path);
-    if (!j.contains("special_points") || !j["special_points"].is_array())
-        throw InputError("--from " + path + ": no /special_points array");
-    const std::size_t index = chooseIndex(args, j["special_points"], path);
-    const std::string where = path + ": /special_points/" + std::to_string(index);
-    const cont::SpecialPoint sp = cont::specialPointFromJson(j["special_points"][index], where);
-    if (sp.type != cont::SpecialPointType::LP && sp.type != cont::SpecialPointType::HB)
-        throw InputError(where + ": a " + std::string(cont::label(sp.type)) + " point; curves start at LP or HB");
+    const std::string selector = chooseSelector(args, ref.selector);
     const LoadedSystem loaded = systemFor(args, j, path);
     const auto& sys = *loaded.system;
-    if (sp.parameters.size() != sys.parameterCount() || sp.state.size() != sys.stateCount())
-        throw InputError(where + ": sizes do not match model " + sys.name());
+    const ResultStart from = startFromResult("--from", path + "#" + selector, sys, loaded.state,
+                                             loaded.parameters, {});
+    const std::string where = from.point.describe();
+    if (from.point.label != "LP" && from.point.label != "HB")
+        throw InputError("--from " + where + ": " + (from.point.label.empty() ? "not a special point" : "a " + from.point.label + " point") +
+                         "; curves start at LP or HB (e.g. --from " + path + "#LP1)");
+    cont::SpecialPoint sp;
+    sp.type = from.point.label == "LP" ? cont::SpecialPointType::LP : cont::SpecialPointType::HB;
+    sp.state = from.state;
+    sp.parameters = from.parameters;
     const ParameterRange second = parseParameterRange(sys, args.required("free"), "--free");
     ParameterRange first;
     if (auto f = args.value("first")) first = parseParameterRange(sys, *f, "--first");
@@ -143,8 +149,9 @@ int run(const std::vector<std::string>& argv) {
     if (auto s = args.value("special")) {
         nlohmann::json r = cont::resultsJson(sys, {}, {curve});
         r["run"] = runRecord("curve", argv, loaded);
-        r["run"]["from"] = path;
-        r["run"]["special_point_index"] = index;
+        r["run"]["from"] = path + "#" + selector;
+        r["run"]["start"] = from.record;
+        r["run"]["compute_seconds"] = clock.seconds();
         core::analysis::writeJson(*s, r);
     }
     std::ostringstream o;

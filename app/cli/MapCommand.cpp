@@ -9,6 +9,8 @@
 
 #include "cli/Command.h"
 #include "cli/ContinuationCli.h"
+#include "cli/RunRecord.h"
+#include "cli/StartOptions.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/analysis/CatastropheMap.h"
 #include "spinscape/core/analysis/SurfaceBuilder.h"
@@ -34,8 +36,8 @@ const char* const kHelp =
     "  --over P2=LO:HI        parameter across the branches (the rows)\n"
     "  --steps N              rows, P2 values evenly spaced, ends included (default 21)\n"
     "  --lift STATE           the state on the vertical axis of the surface\n"
-    "  --start S              trivial|default|trim|FILE.json, as for `continue` (the seed of\n"
-    "                         the sheet at the first row, carried row to row by Newton)\n"
+    "  --start S              the seed of the sheet at the first row, carried row to row by\n"
+    "                         Newton; as for `continue` (below)\n"
     "  --at VALUE             P1 value where each row's branch starts (default: current value,\n"
     "                         clamped to the range)\n"
     "  --discover             multi-start/deflation in every row (disconnected branches)\n"
@@ -46,7 +48,8 @@ const char* const kHelp =
     "  --counts FILE.csv      catastrophe-map counts (P1, P2, count, stable_count)\n"
     "  --grid WxH             count grid nodes (default 41x41)\n"
     "  --starts N             random Newton starts per grid node (default 16, plus the\n"
-    "                         previous node's roots and deflation)\n";
+    "                         previous node's roots and deflation)\n"
+    "Start:\n";
 
 const char* const kExample =
     "\nExample:\n"
@@ -55,6 +58,7 @@ const char* const kExample =
 
 std::vector<OptionSpec> specs() {
     std::vector<OptionSpec> s = continuationOptionSpecs();
+    for (OptionSpec o : trimConditionSpecs()) s.push_back(o);
     for (OptionSpec o : std::vector<OptionSpec>{{"free"}, {"over"}, {"steps"}, {"lift"}, {"start"}, {"at"},
                                                 {"discover", false}, {"fold-curves"}, {"no-hopf", false},
                                                 {"output"}, {"csv"}, {"counts"}, {"grid"}, {"starts"}})
@@ -97,6 +101,7 @@ an::CatastropheMap countMap(const core::DynamicalSystem& sys, const Arguments& a
 }
 
 int run(const std::vector<std::string>& argv) {
+    const RunClock clock;
     const Arguments args(argv, specs(), "map");
     if (!args.positionals().empty())
         throw InputError("unexpected argument '" + args.positionals().front() + "' (see --help)");
@@ -117,27 +122,30 @@ int run(const std::vector<std::string>& argv) {
     for (int k = 0; k < steps; ++k)
         o.parameter2_values.push_back(steps == 1 ? r2.min : r2.min + (r2.max - r2.min) * k / (steps - 1));
     o.lifted_state = sys.requireStateIndex(args.required("lift"));
-    o.parameters = loaded.parameters;
+    const std::string start = args.value("start").value_or("trivial");
+    const StartPoint from = startPoint(loaded, args, start);
+    o.parameters = from.parameters;
     const auto& v1 = sys.parameters()[static_cast<std::size_t>(r1.index)];
-    const double at = args.has("at") ? v1.fromDisplay(args.number("at", 0.0)) : loaded.parameters[r1.index];
+    const double at = args.has("at") ? v1.fromDisplay(args.number("at", 0.0)) : from.parameters[r1.index];
     o.parameter1_start = std::clamp(at, r1.min, r1.max);
     o.continuation = continuationOptionsFrom(args);
     o.discover = args.has("discover");
     o.fold_curves = parseFoldCurves(args.value("fold-curves").value_or("two-parameter"));
     o.hopf_curves = !args.has("no-hopf");
-    Vector p0 = loaded.parameters;
+    Vector p0 = from.parameters;
     p0[r1.index] = o.parameter1_start;
     p0[r2.index] = o.parameter2_values.front();
-    std::string note;
-    o.seeds.push_back(startState(loaded, p0, args.value("start").value_or("trivial"), note));
+    std::string note = from.note;
+    o.seeds.push_back(equilibriumStart(loaded, from.state, p0, start, note));
     const an::EquilibriumSurface surface = an::buildEquilibriumSurface(loaded.system, o);
     nlohmann::json j = an::surfaceJson(sys, surface);
     j["options"] = cont::toJson(o.continuation);
     j["run"] = runRecord("map", argv, loaded);
     j["run"]["note"] = note;
+    j["run"]["start"] = from.record;
     std::string counts_summary;
     if (args.has("counts")) {
-        const an::CatastropheMap map = countMap(sys, args, r1, r2, loaded.parameters, surface);
+        const an::CatastropheMap map = countMap(sys, args, r1, r2, from.parameters, surface);
         an::writeText(*args.value("counts"), an::countsCsv(sys, map.grid));
         j["catastrophe_map"] = an::catastropheMapJson(sys, map);
         std::map<int, int> per_count;
@@ -148,6 +156,7 @@ int run(const std::vector<std::string>& argv) {
         c << ", " << map.count_changes_on_folds << "/" << map.count_changes << " count changes cross a fold curve";
         counts_summary = c.str();
     }
+    j["run"]["compute_seconds"] = clock.seconds();
     an::writeJson(*args.value("output"), j);
     if (auto csv = args.value("csv")) an::writeText(*csv, an::surfaceCsv(sys, surface));
     int lp = 0, hb = 0;
@@ -160,7 +169,9 @@ int run(const std::vector<std::string>& argv) {
 }
 
 const RegisterCommand registration({"map", "equilibrium surface over two parameters, fold/Hopf curves, equilibrium counts",
-                                    std::string(kHelp) + kContinuationOptionsHelp + kExample, run});
+                                    std::string(kHelp) + kStartHelp + kTrimConditionHelp + "Model and continuation:\n" +
+                                        kContinuationOptionsHelp + kExample,
+                                    run});
 
 }  // namespace
 }  // namespace spinscape::app

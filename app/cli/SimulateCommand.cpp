@@ -9,6 +9,8 @@
 
 #include "cli/Command.h"
 #include "cli/ModelOptions.h"
+#include "cli/RunRecord.h"
+#include "cli/StartOptions.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/io/AtomicFile.h"
 #include "spinscape/core/models/ModelRegistry.h"
@@ -36,6 +38,10 @@ Model:
 %MODEL%
 Initial condition:
   --init KIND            trim (default for aircraft), equilibrium, default, state, branch
+  --init FILE[#SEL]      or a point of an earlier result (trim, continue, curve, simulate):
+                         e.g. t.json, branch.json#HB1, branch.json#delta_e=-14, h.csv#t=12.5
+                         (selectors: docs/pipeline.md); its parameters come along unless
+                         --set gives them
   --condition C          trim condition: level (default), climb, turn (see spinscape trim)
   --gamma DEG, --bank DEG
                          climb angle, turn bank for the trim
@@ -173,8 +179,13 @@ Start makeStart(const Arguments& a, const std::vector<std::string>& args) {
         s.x = r.x;
         s.description["residual"] = r.residual_norm;
         s.description["stable"] = r.stable;
+    } else if (init != "default" && core::looksLikeResultReference(init)) {
+        const ResultStart from = startFromResult("--init", init, *s.system, s.x, s.p, m.assigned);
+        s.x = from.state;
+        s.p = from.parameters;
+        s.description["start"] = from.record;
     } else if (init != "default") {
-        throw InputError("--init: '" + init + "' is not trim, equilibrium, default, state or branch");
+        throw InputError("--init: '" + init + "' is not trim, equilibrium, default, state, branch or FILE[#SELECTOR]");
     }
     return s;
 }
@@ -272,6 +283,7 @@ void printSummary(const core::SimulationResult& r) {
 }
 
 int runSimulate(const std::vector<std::string>& raw) {
+    const RunClock clock;
     std::optional<core::ScenarioFile> scenario;
     {
         const Arguments pre(raw, simulateSpecs(), "simulate");
@@ -297,12 +309,14 @@ int runSimulate(const std::vector<std::string>& raw) {
     const core::ControlledSystem rhs(*s.system, s.p, schedule, ctx.reference_speed_mps);
     const core::SimulationResult result = core::Simulator(rhs, with_ctx).run(s.x);
     printSummary(result);
-    nlohmann::json run{{"model", s.model}, {"formulation", s.formulation}, {"system", s.system->name()},
-                       {"start", s.description}, {"integrator", core::toString(options.integrator.kind)},
-                       {"dt", options.integrator.dt}, {"duration", options.duration},
-                       {"scenario", scenario ? scenario->file : ""},
-                       {"initial_state", namedValues(s.system->states(), s.x)},
-                       {"parameters", namedValues(s.system->parameters(), s.p)}};
+    nlohmann::json run = runRecord("simulate", raw, s.model, s.formulation, a.values("set"));
+    run.update({{"system", s.system->name()},
+                {"start", s.description}, {"integrator", core::toString(options.integrator.kind)},
+                {"dt", options.integrator.dt}, {"duration", options.duration},
+                {"scenario", scenario ? scenario->file : ""},
+                {"initial_state", namedValues(s.system->states(), s.x)},
+                {"parameters", namedValues(s.system->parameters(), s.p)},
+                {"compute_seconds", clock.seconds()}});
     if (auto f = a.value("output")) core::writeHistoryCsv(*f, result);
     if (auto f = a.value("events")) core::writeEventsJson(*f, result, run);
     return result.end_reason == core::EndReason::NonFinite ? 1 : 0;

@@ -5,6 +5,8 @@
 
 #include "cli/Command.h"
 #include "cli/ModelOptions.h"
+#include "cli/RunRecord.h"
+#include "cli/StartOptions.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/io/AtomicFile.h"
 #include "spinscape/core/trim/TrimConditions.h"
@@ -13,7 +15,6 @@ namespace spinscape::app {
 namespace {
 
 using core::InputError;
-using core::kDegPerRad;
 
 nlohmann::json resultJson(const core::DynamicalSystem& s, const core::TrimResult& r) {
     core::Vector f(s.stateCount()), y(static_cast<Eigen::Index>(s.outputs().size()));
@@ -31,31 +32,29 @@ nlohmann::json resultJson(const core::DynamicalSystem& s, const core::TrimResult
 }
 
 core::TrimSpec specFrom(const Arguments& a, const ModelSelection& m) {
-    const std::string name = a.value("condition").value_or("equilibrium");
-    const auto c = core::parseTrimCondition(name);
-    if (!c) throw InputError("--condition: '" + name + "' is not level, climb, turn, roll or equilibrium");
-    core::TrimSpec spec;
-    spec.condition = *c;
-    if (auto v = m.system->stateIndex("V"); v && m.wasAssigned("V")) spec.V_mps = m.state[*v];
-    if (auto g = a.optionalNumber("gamma")) spec.gamma_rad = *g / kDegPerRad;
-    if (auto b = a.optionalNumber("bank")) spec.bank_rad = *b / kDegPerRad;
-    if (auto n = a.optionalNumber("load-factor")) spec.load_factor = *n;
-    if (auto p = a.optionalNumber("roll-rate")) spec.roll_rate_radps = *p / kDegPerRad;
+    core::TrimSpec spec = trimSpecFrom(a, *m.system, m.state, m.wasAssigned("V"), "equilibrium");
     spec.free_parameters = a.values("free");
-    if (spec.condition == core::TrimCondition::Climb && !a.has("gamma"))
-        throw InputError("--condition climb needs --gamma DEG");
     return spec;
 }
 
 int runTrim(const std::vector<std::string>& args) {
+    const RunClock clock;
     auto specs = modelOptionSpecs();
-    for (const char* o : {"condition", "gamma", "bank", "load-factor", "roll-rate", "output", "multistart", "seed"})
+    for (const char* o : {"condition", "gamma", "bank", "load-factor", "roll-rate", "output", "multistart", "seed", "start"})
         specs.push_back({o});
     specs.push_back({"free", true, true});
     const Arguments a(args, specs, "trim");
     rejectPositionals(a);
     if (auto out = a.value("output")) core::checkWritable(*out);
-    const ModelSelection m = selectModel(a);
+    ModelSelection m = selectModel(a);
+    nlohmann::json run = runRecord("trim", args, m.model, m.formulation, m.texts);
+    if (auto start = a.value("start")) {
+        // A point of an earlier result: its state is the guess, its parameters come along.
+        const ResultStart from = startFromResult("--start", *start, *m.system, m.state, m.parameters, m.assigned);
+        m.state = from.state;
+        m.parameters = from.parameters;
+        run["start"] = from.record;
+    }
     const core::TrimSpec spec = specFrom(a, m);
     nlohmann::json j{{"model", m.system->name()}, {"condition", core::toString(spec.condition)},
                      {"settings", m.texts}};
@@ -86,6 +85,8 @@ int runTrim(const std::vector<std::string>& args) {
             status = 1;
         }
     }
+    run["compute_seconds"] = clock.seconds();
+    j["run"] = run;
     writeJson(a, j);
     return status;
 }
@@ -119,6 +120,9 @@ const RegisterCommand kRegister(
          "  --multistart N         equilibrium: search from N random starts (whole number >= 1), merging\n"
          "                         duplicates and mirror images, e.g. --multistart 64\n"
          "  --seed S               random seed of --multistart (whole number >= 0, default 1)\n"
+         "  --start FILE[#SEL]     a point of an earlier result as the guess; its parameters\n"
+         "                         come along unless --set gives them (docs/pipeline.md),\n"
+         "                         e.g. --start branch.json#delta_e=-25\n"
          "  --output FILE          write the JSON to FILE (atomically) instead of stdout; an\n"
          "                         unwritable FILE fails first (exit 2) and leaves no file\n\n"
          "Examples:\n"

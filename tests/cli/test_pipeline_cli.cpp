@@ -126,6 +126,15 @@ json branchStart(const json& result) {
     return json::object();
 }
 
+/// trim -> continue: the trim's state and every parameter come along, and the branch began there.
+void expectBranchFromTrim(const json& trim, const json& branch) {
+    const json& start = branch.at("run").at("start");
+    expectSameValues(trim.at("result").at("state"), start.at("state_display"), "trim -> branch state");
+    expectSameValues(trim.at("result").at("parameters"), start.at("parameters_display"), "trim -> branch parameters");
+    for (const auto& [name, source] : start.at("values").items()) EXPECT_EQ(source, "start") << name;
+    expectVector(start.at("state"), branchStart(branch).at("state"), "branch began at the trim");
+}
+
 spinscape::testing::ProcessResult runRecipe(const std::string& name, const fs::path& dir) {
     spinscape::testing::ProcessOptions o;
     o.timeout_s = 600;
@@ -140,11 +149,7 @@ TEST(PipelineCli, F111aChainRunsEndToEndAndEveryJointHolds) {
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
     const json trim = readJson(d / "trim.json"), branch = readJson(d / "branch.json");
     // trim -> branch: the level trim's state and every parameter (thrust, delta_e) come along.
-    const json& start = branch.at("run").at("start");
-    expectSameValues(trim.at("result").at("state"), start.at("state_display"), "trim -> branch state");
-    expectSameValues(trim.at("result").at("parameters"), start.at("parameters_display"), "trim -> branch parameters");
-    EXPECT_EQ(start.at("values").at("thrust"), "start");
-    expectVector(start.at("state"), branchStart(branch).at("state"), "branch began at the trim");
+    expectBranchFromTrim(trim, branch);
     // branch#HB,delta_e=-13.4 -> Hopf curve: the HB nearest -13.4 deg, where stability is lost.
     const json hopf = readJson(d / "hopf.json");
     const auto hb = nearestRow(d / "branch.csv", {{"delta_e[deg]", -13.4}}, "HB");
@@ -185,10 +190,7 @@ TEST(PipelineCli, AlflexChainRunsEndToEndAndEveryJointHolds) {
     const auto r = runRecipe("alflex-chain.sh", d);
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
     const json trim = readJson(d / "trim.json"), branch = readJson(d / "branch.json");
-    const json& start = branch.at("run").at("start");
-    expectSameValues(trim.at("result").at("state"), start.at("state_display"), "trim -> branch state");
-    expectSameValues(trim.at("result").at("parameters"), start.at("parameters_display"), "trim -> branch parameters");
-    expectVector(start.at("state"), branchStart(branch).at("state"), "branch began at the trim");
+    expectBranchFromTrim(trim, branch);
     const json fold = readJson(d / "fold.json");
     const json lp1 = firstSpecial(branch, "LP");
     expectVector(lp1.at("state"), fold.at("run").at("start").at("state"), "LP1 -> fold curve");

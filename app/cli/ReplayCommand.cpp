@@ -41,7 +41,8 @@ Example:
 )";
 
 // Options whose value is a file the command writes.
-const char* const kOutputs[] = {"output", "special", "events", "json", "csv", "counts", "write-job"};
+const char* const kOutputs[] = {"output", "special", "events",   "json",
+                                "csv",    "counts",  "write-job"};
 
 bool isOutput(const std::string& name) {
     for (const char* o : kOutputs)
@@ -56,12 +57,14 @@ fs::path absoluteIn(const fs::path& folder, const std::string& p) {
 
 /// The recorded words with each output redirected into `scratch`; `target` receives the
 /// replayed path of the output that is `result`.
-std::vector<std::string> redirect(std::vector<std::string> args, const fs::path& cwd, const fs::path& result,
-                                  const fs::path& scratch, fs::path& target) {
+std::vector<std::string> redirect(std::vector<std::string> args, const fs::path& cwd,
+                                  const fs::path& result, const fs::path& scratch,
+                                  fs::path& target) {
     for (std::size_t i = 0; i < args.size(); ++i) {
         if (args[i].rfind("--", 0) != 0) continue;
         const auto eq = args[i].find('=');
-        const std::string name = args[i].substr(2, eq == std::string::npos ? std::string::npos : eq - 2);
+        const std::string name =
+            args[i].substr(2, eq == std::string::npos ? std::string::npos : eq - 2);
         if (!isOutput(name)) continue;
         std::string* value = nullptr;
         std::string inline_value;
@@ -73,7 +76,8 @@ std::vector<std::string> redirect(std::vector<std::string> args, const fs::path&
         } else {
             continue;
         }
-        const fs::path replayed = scratch / (std::to_string(i) + "-" + fs::path(*value).filename().string());
+        const fs::path replayed =
+            scratch / (std::to_string(i) + "-" + fs::path(*value).filename().string());
         if (absoluteIn(cwd, *value) == result) target = replayed;
         *value = replayed.string();
         if (eq != std::string::npos) args[i] = "--" + name + "=" + inline_value;
@@ -97,7 +101,8 @@ void compare(const json& a, const json& b, const std::string& path, Comparison& 
     if (a.is_number() && b.is_number()) {
         const double x = a.get<double>(), y = b.get<double>();
         ++c.numbers;
-        if (std::abs(x - y) > c.tolerance * std::max({1e-300, std::abs(x), std::abs(y)}) && std::abs(x - y) > 1e-300)
+        if (std::abs(x - y) > c.tolerance * std::max({1e-300, std::abs(x), std::abs(y)}) &&
+            std::abs(x - y) > 1e-300)
             c.difference = path + ": " + text(a) + " vs " + text(b);
         return;
     }
@@ -106,14 +111,18 @@ void compare(const json& a, const json& b, const std::string& path, Comparison& 
     } else if (a.is_object()) {
         for (const auto& [key, value] : a.items()) {
             if (key == "run" || key == "seconds" || key == "compute_seconds") continue;
-            if (!b.contains(key)) c.difference = path + "/" + key + ": missing in the replay";
-            else compare(value, b[key], path + "/" + key, c);
+            if (!b.contains(key))
+                c.difference = path + "/" + key + ": missing in the replay";
+            else
+                compare(value, b[key], path + "/" + key, c);
         }
         for (const auto& [key, value] : b.items())
-            if (!a.contains(key) && c.difference.empty()) c.difference = path + "/" + key + ": new in the replay";
+            if (!a.contains(key) && c.difference.empty())
+                c.difference = path + "/" + key + ": new in the replay";
     } else if (a.is_array()) {
         if (a.size() != b.size())
-            c.difference = path + ": " + std::to_string(a.size()) + " entries vs " + std::to_string(b.size());
+            c.difference =
+                path + ": " + std::to_string(a.size()) + " entries vs " + std::to_string(b.size());
         for (std::size_t i = 0; i < a.size() && c.difference.empty(); ++i)
             compare(a[i], b[i], path + "/" + std::to_string(i), c);
     } else if (a != b) {
@@ -141,46 +150,58 @@ int runReplay(const std::vector<std::string>& argv) {
     const std::string file = a.positionals()[0];
     const json original = core::readJsonFile(file);
     if (!original.is_object() || !original.contains("run") || !original["run"].is_object())
-        throw InputError(file + ": no /run record (results of trim, continue, curve, map, simulate, basin have one)");
+        throw InputError(
+            file +
+            ": no /run record (results of trim, continue, curve, map, simulate, basin have one)");
     const json& run = original["run"];
     const std::string name = run.value("command", std::string());
     const CommandSpec* command = CommandRegistry::instance().find(name);
-    if (!command || name == "replay" || name == "run") throw InputError(file + ": /run/command: '" + name + "' cannot be replayed");
+    if (!command || name == "replay" || name == "run")
+        throw InputError(file + ": /run/command: '" + name + "' cannot be replayed");
     const fs::path cwd = run.value("cwd", fs::absolute(file).parent_path().string());
     std::error_code ec;
-    if (!fs::is_directory(cwd, ec)) throw InputError(file + ": /run/cwd: the recorded folder '" + cwd.string() + "' does not exist");
+    if (!fs::is_directory(cwd, ec))
+        throw InputError(file + ": /run/cwd: the recorded folder '" + cwd.string() +
+                         "' does not exist");
     const auto words = run.value("args", std::vector<std::string>{});
     Comparison c;
     c.tolerance = a.number("tolerance", c.tolerance);
     if (!(c.tolerance >= 0)) throw InputError("--tolerance: must be >= 0");
     const bool keep = a.has("keep");
-    const fs::path scratch = keep ? fs::path(*a.value("keep"))
-                                  : fs::temp_directory_path() / ("spinscape-replay-" + std::to_string(getpid()));
+    const fs::path scratch =
+        keep ? fs::path(*a.value("keep"))
+             : fs::temp_directory_path() / ("spinscape-replay-" + std::to_string(getpid()));
     fs::create_directories(scratch, ec);
-    if (!fs::is_directory(scratch)) throw InputError("--keep: cannot create '" + scratch.string() + "'");
+    if (!fs::is_directory(scratch))
+        throw InputError("--keep: cannot create '" + scratch.string() + "'");
     fs::path target;
-    const auto replay_args = redirect(words, cwd, absoluteIn(fs::current_path(), file), fs::absolute(scratch), target);
+    const auto replay_args =
+        redirect(words, cwd, absoluteIn(fs::current_path(), file), fs::absolute(scratch), target);
     if (target.empty()) {
         if (!keep) fs::remove_all(scratch, ec);
-        throw InputError(file + ": the recorded command (" + name + ") does not name this file as an output");
+        throw InputError(file + ": the recorded command (" + name +
+                         ") does not name this file as an output");
     }
     std::cout << "replay: " << name;
     for (const auto& w : words) std::cout << ' ' << w;
     std::cout << "\n";
     runIn(cwd, *command, replay_args);
-    if (fs::exists(target)) compare(original, core::readJsonFile(target.string()), "", c);
-    else c.difference = "the replay wrote no result";
+    if (fs::exists(target))
+        compare(original, core::readJsonFile(target.string()), "", c);
+    else
+        c.difference = "the replay wrote no result";
     if (!keep) fs::remove_all(scratch, ec);
     if (!c.difference.empty()) {
         std::cerr << "replay: " << file << " is not reproduced: " << c.difference << "\n";
         return 1;
     }
-    std::cout << "replay: " << file << " reproduced (" << c.numbers << " numbers within " << c.tolerance
-              << " relative)\n";
+    std::cout << "replay: " << file << " reproduced (" << c.numbers << " numbers within "
+              << c.tolerance << " relative)\n";
     return 0;
 }
 
-const RegisterCommand kRegister({"replay", "rerun the command that made a result and check it is reproduced",
+const RegisterCommand kRegister({"replay",
+                                 "rerun the command that made a result and check it is reproduced",
                                  kHelp, runReplay});
 
 }  // namespace

@@ -17,8 +17,12 @@ nlohmann::json runRecord(const std::string& command, const std::vector<std::stri
                          const std::string& model, const std::string& formulation,
                          const std::vector<std::string>& sets) {
     std::error_code ec;
-    nlohmann::json r{{"command", command}, {"args", args}, {"cwd", fs::current_path(ec).string()},
-                     {"model", model}, {"formulation", formulation}, {"sets", sets}};
+    nlohmann::json r{{"command", command},
+                     {"args", args},
+                     {"cwd", fs::current_path(ec).string()},
+                     {"model", model},
+                     {"formulation", formulation},
+                     {"sets", sets}};
     if (isModelFile(model)) {
         const fs::path absolute = fs::weakly_canonical(fs::absolute(model, ec), ec);
         if (!ec) r["model_path"] = absolute.string();
@@ -29,13 +33,15 @@ nlohmann::json runRecord(const std::string& command, const std::vector<std::stri
 std::string recordedModel(const nlohmann::json& run, const std::string& result_path) {
     const std::string model = run.value("model", std::string());
     std::error_code ec;
-    if (const std::string p = run.value("model_path", std::string()); !p.empty() && fs::is_regular_file(p, ec))
+    if (const std::string p = run.value("model_path", std::string());
+        !p.empty() && fs::is_regular_file(p, ec))
         return p;
     if (isModelFile(model) && fs::path(model).is_relative()) {
         const fs::path beside = fs::path(result_path).parent_path() / model;
         if (fs::is_regular_file(beside, ec)) return beside.string();
         if (const std::string cwd = run.value("cwd", std::string()); !cwd.empty())
-            if (fs::is_regular_file(fs::path(cwd) / model, ec)) return (fs::path(cwd) / model).string();
+            if (fs::is_regular_file(fs::path(cwd) / model, ec))
+                return (fs::path(cwd) / model).string();
     }
     return model;
 }

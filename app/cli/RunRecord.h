@@ -23,10 +23,10 @@ std::string recordedModel(const nlohmann::json& run, const std::string& result_p
 
 /// Wall-clock time of a command, for the record's "compute_seconds".
 class RunClock {
-public:
+  public:
     double seconds() const;
 
-private:
+  private:
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 

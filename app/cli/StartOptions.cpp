@@ -39,7 +39,8 @@ void requireEveryState(const core::SelectedPoint& s, const core::DynamicalSystem
 
 ResultStart startFromResult(const std::string& option, const std::string& reference,
                             const core::DynamicalSystem& system, const core::Vector& state,
-                            const core::Vector& parameters, const std::vector<std::string>& assigned) {
+                            const core::Vector& parameters,
+                            const std::vector<std::string>& assigned) {
     ResultStart r;
     try {
         r.point = core::selectResultPoint(reference, system, state, parameters);
@@ -51,11 +52,14 @@ ResultStart startFromResult(const std::string& option, const std::string& refere
     r.parameters = r.point.parameters;
     nlohmann::json values = nlohmann::json::object();
     const auto source = [&](const std::string& name) {
-        return contains(assigned, name) ? "command line" : contains(r.point.from_file, name) ? "start" : "default";
+        return contains(assigned, name)            ? "command line"
+               : contains(r.point.from_file, name) ? "start"
+                                                   : "default";
     };
     for (std::size_t i = 0; i < system.states().size(); ++i) {
         const std::string& name = system.states()[i].name;
-        if (contains(assigned, name)) r.state[static_cast<Eigen::Index>(i)] = state[static_cast<Eigen::Index>(i)];
+        if (contains(assigned, name))
+            r.state[static_cast<Eigen::Index>(i)] = state[static_cast<Eigen::Index>(i)];
         values[name] = source(name);
     }
     for (std::size_t k = 0; k < system.parameters().size(); ++k) {
@@ -68,7 +72,8 @@ ResultStart startFromResult(const std::string& option, const std::string& refere
     std::error_code ec;
     r.record = {{"option", option},
                 {"reference", ref.inline_json ? "inline JSON" : reference},
-                {"file", ref.inline_json ? std::string() : std::filesystem::absolute(ref.file, ec).string()},
+                {"file", ref.inline_json ? std::string()
+                                         : std::filesystem::absolute(ref.file, ec).string()},
                 {"selector", ref.selector},
                 {"point", r.point.where},
                 {"label", r.point.label},
@@ -96,11 +101,14 @@ const char* const kTrimConditionHelp =
     "                         parameters (delta_e, thrust, ...) come along\n"
     "  --gamma DEG, --bank DEG, --load-factor N, --roll-rate DEG/S   the condition's values\n";
 
-core::TrimSpec trimSpecFrom(const Arguments& a, const core::DynamicalSystem& system, const core::Vector& state,
-                            bool v_assigned, const std::string& fallback) {
+core::TrimSpec trimSpecFrom(const Arguments& a, const core::DynamicalSystem& system,
+                            const core::Vector& state, bool v_assigned,
+                            const std::string& fallback) {
     const std::string name = a.value("condition").value_or(fallback);
     const auto c = core::parseTrimCondition(name);
-    if (!c) throw InputError("--condition: '" + name + "' is not level, climb, turn, roll or equilibrium");
+    if (!c)
+        throw InputError("--condition: '" + name +
+                         "' is not level, climb, turn, roll or equilibrium");
     core::TrimSpec spec;
     spec.condition = *c;
     if (auto v = system.stateIndex("V"); v && v_assigned) spec.V_mps = state[*v];

@@ -30,7 +30,8 @@ struct ResultStart {
 /// another formulation is refused rather than half applied.
 ResultStart startFromResult(const std::string& option, const std::string& reference,
                             const core::DynamicalSystem& system, const core::Vector& state,
-                            const core::Vector& parameters, const std::vector<std::string>& assigned);
+                            const core::Vector& parameters,
+                            const std::vector<std::string>& assigned);
 
 /// {"state", "parameters"} (internal units) and {"state_display", "parameters_display"}
 /// ({"name[unit]": value}) of a start as used, for its record.
@@ -43,6 +44,7 @@ extern const char* const kTrimConditionHelp;
 /// The trim those options ask for (`fallback` when --condition is absent); V is held at the
 /// state's value when the command line assigned it.
 core::TrimSpec trimSpecFrom(const Arguments& args, const core::DynamicalSystem& system,
-                            const core::Vector& state, bool v_assigned, const std::string& fallback);
+                            const core::Vector& state, bool v_assigned,
+                            const std::string& fallback);
 
 }  // namespace spinscape::app

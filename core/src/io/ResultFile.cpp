@@ -31,7 +31,9 @@ std::vector<const ResultPoint*> ResultFile::points() const {
 namespace {
 
 /// "alpha[deg]" -> "alpha".
-std::string bareName(const std::string& header) { return header.substr(0, header.find('[')); }
+std::string bareName(const std::string& header) {
+    return header.substr(0, header.find('['));
+}
 
 /// Appends the numbers of a {"name[unit]": value} object (nulls skipped).
 void addNamed(const json& object, ResultPoint& p, const std::string& where) {
@@ -57,8 +59,10 @@ Vector numbers(const json& a, const std::string& where) {
     if (!a.is_array()) throw InputError(where + ": expected an array of numbers");
     Vector v(static_cast<Eigen::Index>(a.size()));
     for (std::size_t i = 0; i < a.size(); ++i) {
-        if (!a[i].is_number() && !a[i].is_null()) throw InputError(where + "/" + std::to_string(i) + ": not a number");
-        v[static_cast<Eigen::Index>(i)] = a[i].is_null() ? std::numeric_limits<double>::quiet_NaN() : a[i].get<double>();
+        if (!a[i].is_number() && !a[i].is_null())
+            throw InputError(where + "/" + std::to_string(i) + ": not a number");
+        v[static_cast<Eigen::Index>(i)] =
+            a[i].is_null() ? std::numeric_limits<double>::quiet_NaN() : a[i].get<double>();
     }
     return v;
 }
@@ -88,9 +92,11 @@ void readContinuation(const json& j, ResultFile& r) {
         const json& s = sps[i];
         ResultPoint p = makePoint(s.value("type", std::string()), where, system);
         p.state = numbers(s.value("state", json()), r.source + ": " + where + "/state");
-        p.parameters = numbers(s.value("parameters", json()), r.source + ": " + where + "/parameters");
+        p.parameters =
+            numbers(s.value("parameters", json()), r.source + ": " + where + "/parameters");
         if (s.contains("state_display")) addNamed(s["state_display"], p, r.source + ": " + where);
-        if (s.contains("parameters_display")) addNamed(s["parameters_display"], p, r.source + ": " + where);
+        if (s.contains("parameters_display"))
+            addNamed(s["parameters_display"], p, r.source + ": " + where);
         r.special.push_back(std::move(p));
     }
     // /special_points lists each branch's, then each curve's special points in order.
@@ -98,8 +104,10 @@ void readContinuation(const json& j, ResultFile& r) {
     int group = 0;
     for (const char* list : {"branches", "curves"})
         for (const auto& g : j.value(list, json::array())) {
-            const std::size_t n = g.is_object() ? g.value("special_points", json::array()).size() : 0;
-            for (std::size_t k = 0; k < n && next < r.special.size(); ++k) r.special[next++].group = group;
+            const std::size_t n =
+                g.is_object() ? g.value("special_points", json::array()).size() : 0;
+            for (std::size_t k = 0; k < n && next < r.special.size(); ++k)
+                r.special[next++].group = group;
             ++group;
         }
     for (const char* list : {"branches", "curves"}) {
@@ -107,7 +115,8 @@ void readContinuation(const json& j, ResultFile& r) {
         for (std::size_t b = 0; b < groups.size(); ++b) {
             const std::string at = std::string("/") + list + "/" + std::to_string(b);
             const json& g = groups[b];
-            const Vector base = numbers(g.value("parameters", json()), r.source + ": " + at + "/parameters");
+            const Vector base =
+                numbers(g.value("parameters", json()), r.source + ": " + at + "/parameters");
             const auto n = static_cast<std::size_t>(base.size());
             std::vector<Eigen::Index> free;
             if (g.contains("free_parameter_index"))
@@ -120,14 +129,18 @@ void readContinuation(const json& j, ResultFile& r) {
                 const std::string where = at + "/points/" + std::to_string(i);
                 ResultPoint p = makePoint("", where, g.value("system", system));
                 p.parameters = base;
-                p.state = numbers(pts[i].value("state", json()), r.source + ": " + where + "/state");
+                p.state =
+                    numbers(pts[i].value("state", json()), r.source + ": " + where + "/state");
                 // A branch point stores its free parameter, a curve point its two.
-                const json values = pts[i].contains("parameters") ? pts[i]["parameters"]
-                                                                  : json::array({pts[i].value("parameter", json())});
+                const json values = pts[i].contains("parameters")
+                                        ? pts[i]["parameters"]
+                                        : json::array({pts[i].value("parameter", json())});
                 const Vector v = numbers(values, r.source + ": " + where + "/parameter");
                 if (static_cast<std::size_t>(v.size()) != free.size())
-                    throw InputError(r.source + ": " + where + ": parameters do not match free_parameter");
-                for (std::size_t k = 0; k < free.size(); ++k) p.parameters[free[k]] = v[static_cast<Eigen::Index>(k)];
+                    throw InputError(r.source + ": " + where +
+                                     ": parameters do not match free_parameter");
+                for (std::size_t k = 0; k < free.size(); ++k)
+                    p.parameters[free[k]] = v[static_cast<Eigen::Index>(k)];
                 points.push_back(std::move(p));
             }
             r.groups.push_back(std::move(points));
@@ -138,7 +151,8 @@ void readContinuation(const json& j, ResultFile& r) {
 ResultPoint namedPoint(const json& j, const std::string& where, const std::string& source) {
     ResultPoint p = makePoint("", where);
     if (j.contains("state")) addNamed(j["state"], p, source + ": " + where + "/state");
-    if (j.contains("parameters")) addNamed(j["parameters"], p, source + ": " + where + "/parameters");
+    if (j.contains("parameters"))
+        addNamed(j["parameters"], p, source + ": " + where + "/parameters");
     return p;
 }
 
@@ -192,15 +206,21 @@ ResultFile readCsvResult(const std::string& path) {
     std::set<std::pair<long, long>> regular;
     if (branch && index && special)
         for (std::size_t i = 0; i < t.rows.size(); ++i)
-            if (t.rows[i][*special].empty()) regular.insert({std::lround(columns[*branch][i]), std::lround(columns[*index][i])});
+            if (t.rows[i][*special].empty())
+                regular.insert({std::lround(columns[*branch][i]), std::lround(columns[*index][i])});
     for (std::size_t i = 0; i < t.rows.size(); ++i) {
-        ResultPoint p = makePoint("", "row " + std::to_string(i) + " (line " + std::to_string(i + 2) + ")");
+        ResultPoint p =
+            makePoint("", "row " + std::to_string(i) + " (line " + std::to_string(i + 2) + ")");
         for (std::size_t c = 0; c < t.header.size(); ++c)
-            if (c != special && !std::isnan(columns[c][i])) p.named.emplace_back(bareName(t.header[c]), columns[c][i]);
+            if (c != special && !std::isnan(columns[c][i]))
+                p.named.emplace_back(bareName(t.header[c]), columns[c][i]);
         if (r.kind == "history") p.time = columns[0][i];
-        const std::size_t g = branch ? static_cast<std::size_t>(std::max(0L, std::lround(columns[*branch][i]))) : 0;
+        const std::size_t g =
+            branch ? static_cast<std::size_t>(std::max(0L, std::lround(columns[*branch][i]))) : 0;
         const bool is_special = special && !t.rows[i][*special].empty();
-        const bool duplicate = is_special && index && regular.count({static_cast<long>(g), std::lround(columns[*index][i])});
+        const bool duplicate =
+            is_special && index &&
+            regular.count({static_cast<long>(g), std::lround(columns[*index][i])});
         if (is_special) {
             ResultPoint s = p;
             s.label = t.rows[i][*special];
@@ -232,7 +252,8 @@ ResultFile resultFromJson(const json& j, const std::string& source) {
         r.kind = "equilibria";
         r.groups.emplace_back();
         for (std::size_t i = 0; i < j["equilibria"].size(); ++i)
-            r.groups[0].push_back(namedPoint(j["equilibria"][i], "/equilibria/" + std::to_string(i), source));
+            r.groups[0].push_back(
+                namedPoint(j["equilibria"][i], "/equilibria/" + std::to_string(i), source));
     } else if (j.contains("state") && j["state"].is_object()) {
         r.kind = "state";
         r.groups.push_back({namedPoint(j, "", source)});
@@ -240,8 +261,9 @@ ResultFile resultFromJson(const json& j, const std::string& source) {
         r.kind = "state";
         r.groups.push_back({namedPoint(json{{"state", j}}, "", source)});
     } else {
-        throw InputError(source + ": not a Spinscape result (trim, continue, curve, simulate --events) "
-                                  "nor a {\"state\": {name: value}} object");
+        throw InputError(source +
+                         ": not a Spinscape result (trim, continue, curve, simulate --events) "
+                         "nor a {\"state\": {name: value}} object");
     }
     return r;
 }

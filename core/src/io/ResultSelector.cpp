@@ -17,12 +17,12 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Selector {
-    std::optional<int> scope;           ///< branch=K
-    std::string type;                   ///< LP, HB, ... ("" none)
-    std::optional<long> order;          ///< HB2 -> 2 (1-based)
-    std::optional<long> index;          ///< N
-    std::optional<long> point;          ///< point=N
-    int end = 0;                        ///< -1 start, +1 end
+    std::optional<int> scope;                          ///< branch=K
+    std::string type;                                  ///< LP, HB, ... ("" none)
+    std::optional<long> order;                         ///< HB2 -> 2 (1-based)
+    std::optional<long> index;                         ///< N
+    std::optional<long> point;                         ///< point=N
+    int end = 0;                                       ///< -1 start, +1 end
     std::vector<std::pair<std::string, double>> near;  ///< NAME=VALUE terms
 };
 
@@ -36,7 +36,8 @@ std::optional<long> wholeNumber(const std::string& s) {
 std::optional<double> realNumber(const std::string& s) {
     double v = 0.0;
     const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || ptr != s.data() + s.size() || s.empty() || !std::isfinite(v)) return std::nullopt;
+    if (ec != std::errc() || ptr != s.data() + s.size() || s.empty() || !std::isfinite(v))
+        return std::nullopt;
     return v;
 }
 
@@ -63,9 +64,12 @@ Selector parseSelector(const std::string& text, const std::string& what) {
             if (name == "branch" || name == "curve" || name == "point") {
                 const auto n = wholeNumber(value);
                 if (!n) fail(term, "needs a whole number");
-                if (name == "point") s.point = *n;
-                else if (*n < 0) fail(term, "must be >= 0");
-                else s.scope = static_cast<int>(*n);
+                if (name == "point")
+                    s.point = *n;
+                else if (*n < 0)
+                    fail(term, "must be >= 0");
+                else
+                    s.scope = static_cast<int>(*n);
             } else {
                 const auto v = realNumber(value);
                 if (!isName(name) || !v) fail(term, "is not NAME=VALUE with a number");
@@ -89,7 +93,8 @@ Selector parseSelector(const std::string& text, const std::string& what) {
     }
     const int pickers = s.index.has_value() + s.point.has_value() + (s.end != 0) + !s.near.empty() +
                         s.order.has_value();
-    if (pickers > 1) fail(text, "names more than one point (combine branch=K or a label with one of them)");
+    if (pickers > 1)
+        fail(text, "names more than one point (combine branch=K or a label with one of them)");
     if (s.point && !s.type.empty()) fail(text, "point=N counts all points: drop the label");
     return s;
 }
@@ -98,8 +103,9 @@ Selector parseSelector(const std::string& text, const std::string& what) {
 std::size_t at(long k, std::size_t n, const std::string& what, const std::string& of) {
     const long i = k < 0 ? static_cast<long>(n) + k : k;
     if (i < 0 || static_cast<std::size_t>(i) >= n)
-        throw InputError(what + ": index " + std::to_string(k) + " is out of range: " + std::to_string(n) + " " +
-                         of + (n ? " (0.." + std::to_string(n - 1) + ", or -1 for the last)" : ""));
+        throw InputError(what + ": index " + std::to_string(k) +
+                         " is out of range: " + std::to_string(n) + " " + of +
+                         (n ? " (0.." + std::to_string(n - 1) + ", or -1 for the last)" : ""));
     return static_cast<std::size_t>(i);
 }
 
@@ -113,7 +119,8 @@ SelectedPoint express(const ResultPoint& rp, const DynamicalSystem& system, cons
     s.state = x0;
     s.parameters = p0;
     const bool exact = rp.hasVectors() && rp.system == system.name() &&
-                       rp.state.size() == system.stateCount() && rp.parameters.size() == system.parameterCount();
+                       rp.state.size() == system.stateCount() &&
+                       rp.parameters.size() == system.parameterCount();
     if (exact) {
         s.state = rp.state;
         s.parameters = rp.parameters;
@@ -124,7 +131,8 @@ SelectedPoint express(const ResultPoint& rp, const DynamicalSystem& system, cons
             if (const auto i = system.stateIndex(name)) {
                 s.state[*i] = system.states()[static_cast<std::size_t>(*i)].fromDisplay(value);
             } else if (const auto k = system.parameterIndex(name)) {
-                s.parameters[*k] = system.parameters()[static_cast<std::size_t>(*k)].fromDisplay(value);
+                s.parameters[*k] =
+                    system.parameters()[static_cast<std::size_t>(*k)].fromDisplay(value);
             } else {
                 continue;
             }
@@ -132,7 +140,8 @@ SelectedPoint express(const ResultPoint& rp, const DynamicalSystem& system, cons
         }
     }
     if (s.from_file.empty())
-        throw InputError(what + ": " + rp.where + " gives no state or parameter of " + system.name() +
+        throw InputError(what + ": " + rp.where + " gives no state or parameter of " +
+                         system.name() +
                          (rp.hasVectors() ? " (its vectors belong to " + rp.system + ")" : ""));
     if (!s.state.allFinite() || !s.parameters.allFinite())
         throw InputError(what + ": " + rp.where + " has non-finite values");
@@ -191,8 +200,9 @@ const ResultPoint& nearest(const std::vector<const ResultPoint*>& candidates, co
 const ResultPoint& choose(const ResultFile& f, const Selector& s, const DynamicalSystem& system,
                           const Vector& x0, const Vector& p0, const std::string& what) {
     if (s.scope && static_cast<std::size_t>(*s.scope) >= f.groups.size())
-        throw InputError(what + ": branch=" + std::to_string(*s.scope) + " is out of range: the file has " +
-                         std::to_string(f.groups.size()) + " branches/curves/groups");
+        throw InputError(what + ": branch=" + std::to_string(*s.scope) +
+                         " is out of range: the file has " + std::to_string(f.groups.size()) +
+                         " branches/curves/groups");
     std::vector<const ResultPoint*> points, specials;
     for (std::size_t g = 0; g < f.groups.size(); ++g)
         if (!s.scope || static_cast<int>(g) == *s.scope)
@@ -204,7 +214,8 @@ const ResultPoint& choose(const ResultFile& f, const Selector& s, const Dynamica
         for (const auto* p : specials)
             if (p->label == s.type) typed.push_back(p);
         if (typed.empty())
-            throw InputError(what + ": no " + s.type + " point in the file (its labels: " + labelsOf(specials) + ")");
+            throw InputError(what + ": no " + s.type +
+                             " point in the file (its labels: " + labelsOf(specials) + ")");
         if (s.order) return *typed[at(*s.order - 1, typed.size(), what, s.type + " points")];
         if (s.index) return *typed[at(*s.index, typed.size(), what, s.type + " points")];
         if (s.end) return s.end > 0 ? *typed.back() : *typed.front();
@@ -225,7 +236,8 @@ const ResultPoint& choose(const ResultFile& f, const Selector& s, const Dynamica
     const bool by_special = f.kind == "continuation";
     const auto& list = by_special ? specials : points;
     const long default_index = (f.kind == "history" || f.kind == "events") ? -1 : 0;
-    return *list[at(s.index.value_or(default_index), list.size(), what, by_special ? "special points" : "points")];
+    return *list[at(s.index.value_or(default_index), list.size(), what,
+                    by_special ? "special points" : "points")];
 }
 
 }  // namespace
@@ -239,7 +251,8 @@ ResultReference splitResultReference(const std::string& text) {
 }
 
 std::string SelectedPoint::describe() const {
-    std::string out = source + (selector.empty() ? "" : "#" + selector) + " (" + (where.empty() ? "state" : where);
+    std::string out = source + (selector.empty() ? "" : "#" + selector) + " (" +
+                      (where.empty() ? "state" : where);
     if (!label.empty()) out += ", " + label;
     if (!std::isnan(time)) {
         std::ostringstream t;
@@ -249,8 +262,8 @@ std::string SelectedPoint::describe() const {
     return out + ")";
 }
 
-SelectedPoint selectPoint(const ResultFile& file, const std::string& selector, const DynamicalSystem& system,
-                          const Vector& x0, const Vector& p0) {
+SelectedPoint selectPoint(const ResultFile& file, const std::string& selector,
+                          const DynamicalSystem& system, const Vector& x0, const Vector& p0) {
     const std::string what = file.source + (selector.empty() ? "" : "#" + selector);
     const Selector s = parseSelector(selector, what);
     SelectedPoint out = express(choose(file, s, system, x0, p0, what), system, x0, p0, what);
@@ -260,8 +273,8 @@ SelectedPoint selectPoint(const ResultFile& file, const std::string& selector, c
     return out;
 }
 
-SelectedPoint selectResultPoint(const std::string& reference, const DynamicalSystem& system, const Vector& x0,
-                                const Vector& p0) {
+SelectedPoint selectResultPoint(const std::string& reference, const DynamicalSystem& system,
+                                const Vector& x0, const Vector& p0) {
     const ResultReference r = splitResultReference(reference);
     if (r.inline_json) {
         nlohmann::json j;

@@ -4,11 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "../continuation/NormalFormSystems.h"
 #include "spinscape/core/Error.h"
@@ -23,7 +23,8 @@ namespace fs = std::filesystem;
 namespace cont = continuation;
 
 fs::path scratch(const std::string& name, const std::string& text) {
-    const fs::path dir = fs::temp_directory_path() / ("spinscape_selector_" + std::to_string(getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("spinscape_selector_" + std::to_string(getpid()));
     fs::create_directories(dir);
     std::ofstream(dir / name) << text;
     return dir / name;
@@ -54,7 +55,8 @@ struct CuspResult {
         file = scratch("cusp.json", cont::resultsJson(*system, {branch}, {}).dump(2));
     }
     SelectedPoint select(const std::string& selector) const {
-        return selectResultPoint(file.string() + "#" + selector, *system, Vector::Zero(1), Vector::Zero(2));
+        return selectResultPoint(file.string() + "#" + selector, *system, Vector::Zero(1),
+                                 Vector::Zero(2));
     }
 };
 
@@ -98,7 +100,8 @@ TEST(ResultSelector, NameValuePicksTheNearestPoint) {
     const SelectedPoint s = c.select("b=0.1");
     double best = 1e300;
     for (const auto& p : c.branch.points) best = std::min(best, std::abs(p.parameter - 0.1));
-    for (const auto& sp : c.branch.special_points) best = std::min(best, std::abs(sp.parameters[1] - 0.1));
+    for (const auto& sp : c.branch.special_points)
+        best = std::min(best, std::abs(sp.parameters[1] - 0.1));
     EXPECT_DOUBLE_EQ(std::abs(s.parameters[1] - 0.1), best);
     // By a state, and restricted to a type: the LP with x > 0.
     const SelectedPoint lp = c.select("LP,x=0.5");
@@ -139,22 +142,27 @@ std::shared_ptr<testing::LambdaSystem> degreeSystem() {
 
 TEST(ResultSelector, TrimResultsAndStateFilesGiveNamedDisplayValues) {
     auto sys = degreeSystem();
-    const fs::path trim = scratch("trim.json", R"({"model": "x", "result": {"state": {"alpha[deg]": 9.0},
+    const fs::path trim =
+        scratch("trim.json", R"({"model": "x", "result": {"state": {"alpha[deg]": 9.0},
         "parameters": {"a[1]": -1.0, "delta_e[deg]": -4.5}}})");
-    const SelectedPoint t = selectResultPoint(trim.string(), *sys, Vector::Zero(1), Vector::Zero(2));
+    const SelectedPoint t =
+        selectResultPoint(trim.string(), *sys, Vector::Zero(1), Vector::Zero(2));
     EXPECT_NEAR(t.state[0], 9.0 / kDegPerRad, 1e-16);
     EXPECT_NEAR(t.parameters[1], -4.5 / kDegPerRad, 1e-16);
     EXPECT_EQ(t.parameters[0], -1.0);
     EXPECT_EQ(t.from_file.size(), 3u);
-    const SelectedPoint inl = selectResultPoint(R"({"state": {"alpha": 2}})", *sys, Vector::Zero(1), Vector::Zero(2));
+    const SelectedPoint inl =
+        selectResultPoint(R"({"state": {"alpha": 2}})", *sys, Vector::Zero(1), Vector::Zero(2));
     EXPECT_NEAR(inl.state[0], 2.0 / kDegPerRad, 1e-16);
     EXPECT_EQ(inl.kind, "state");
-    EXPECT_THROW(selectResultPoint("{\"state\": ", *sys, Vector::Zero(1), Vector::Zero(2)), InputError);
+    EXPECT_THROW(selectResultPoint("{\"state\": ", *sys, Vector::Zero(1), Vector::Zero(2)),
+                 InputError);
 }
 
 TEST(ResultSelector, HistoriesByTimeAndEnd) {
     auto sys = degreeSystem();
-    const fs::path h = scratch("h.csv", "t[s],alpha[deg],delta_e[deg],V[ft/s]\n0,1,0,500\n0.5,2,-1,501\n1,3,-2,502\n");
+    const fs::path h = scratch(
+        "h.csv", "t[s],alpha[deg],delta_e[deg],V[ft/s]\n0,1,0,500\n0.5,2,-1,501\n1,3,-2,502\n");
     const auto at = [&](const std::string& sel) {
         return selectResultPoint(h.string() + sel, *sys, Vector::Zero(1), Vector::Zero(2));
     };
@@ -170,18 +178,22 @@ TEST(ResultSelector, HistoriesByTimeAndEnd) {
 TEST(ResultSelector, BranchTablesCountEachPointOnceAndReadTheirSpecialPoints) {
     auto sys = testing::cuspSystem();
     // A special point as a repeated row (index 1) and one in the row of its point (index 3).
-    const fs::path csv = scratch("b.csv",
-                                 "branch,index,arclength,a[1],b[1],x[1],stability,n_unstable_real,n_unstable_complex,special\n"
-                                 "0,0,0,-1,-0.5,1.1,S,0,0,\n0,1,0.1,-1,-0.4,1.0,S,0,0,\n0,1,0.12,-1,-0.38,0.95,L,0,0,LP\n"
-                                 "0,2,0.2,-1,-0.3,0.9,U,1,0,\n1,3,0.3,-1,-0.2,0.8,U,1,0,HB\n");
+    const fs::path csv = scratch(
+        "b.csv",
+        "branch,index,arclength,a[1],b[1],x[1],stability,n_unstable_real,n_unstable_complex,"
+        "special\n"
+        "0,0,0,-1,-0.5,1.1,S,0,0,\n0,1,0.1,-1,-0.4,1.0,S,0,0,\n0,1,0.12,-1,-0.38,0.95,L,0,0,LP\n"
+        "0,2,0.2,-1,-0.3,0.9,U,1,0,\n1,3,0.3,-1,-0.2,0.8,U,1,0,HB\n");
     const ResultFile f = readResultFile(csv.string());
     EXPECT_EQ(f.points().size(), 4u);
     ASSERT_EQ(f.special.size(), 2u);
     const SelectedPoint lp = selectPoint(f, "LP1", *sys, Vector::Zero(1), Vector::Zero(2));
     EXPECT_DOUBLE_EQ(lp.parameters[1], -0.38);
-    EXPECT_DOUBLE_EQ(selectPoint(f, "branch=1,HB", *sys, Vector::Zero(1), Vector::Zero(2)).state[0], 0.8);
+    EXPECT_DOUBLE_EQ(selectPoint(f, "branch=1,HB", *sys, Vector::Zero(1), Vector::Zero(2)).state[0],
+                     0.8);
     EXPECT_THROW(selectPoint(f, "branch=0,HB", *sys, Vector::Zero(1), Vector::Zero(2)), InputError);
-    EXPECT_DOUBLE_EQ(selectPoint(f, "point=-1", *sys, Vector::Zero(1), Vector::Zero(2)).state[0], 0.8);
+    EXPECT_DOUBLE_EQ(selectPoint(f, "point=-1", *sys, Vector::Zero(1), Vector::Zero(2)).state[0],
+                     0.8);
 }
 
 TEST(ResultSelector, VectorsOfAnotherSystemAreNotTakenForThisOne) {

@@ -37,9 +37,10 @@ struct ResultPoint {
 /// The points of one result file.
 struct ResultFile {
     std::string source;  ///< path as given, or "inline JSON"
-    std::string kind;    ///< "trim", "equilibria", "continuation", "history", "events", "table", "state"
-    nlohmann::json run;  ///< the file's "run" record (null when it has none)
-    std::vector<ResultPoint> special;              ///< labelled points (special points, events)
+    std::string
+        kind;  ///< "trim", "equilibria", "continuation", "history", "events", "table", "state"
+    nlohmann::json run;                ///< the file's "run" record (null when it has none)
+    std::vector<ResultPoint> special;  ///< labelled points (special points, events)
     std::vector<std::vector<ResultPoint>> groups;  ///< branches, curves, history rows, equilibria
     /// Every regular point of the groups in order (the "points" a selector counts).
     std::vector<const ResultPoint*> points() const;

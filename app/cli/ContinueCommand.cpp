@@ -7,6 +7,8 @@
 
 #include "cli/Command.h"
 #include "cli/ContinuationCli.h"
+#include "cli/RunRecord.h"
+#include "cli/StartOptions.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/WorkLimit.h"
 #include "spinscape/core/analysis/BranchDiscovery.h"
@@ -28,10 +30,6 @@ const char* const kHelp =
     "stability (S/U/L labels) and special points (LP, HB, BP, EP) at every point.\n\n"
     "  --free NAME=LO:HI      the free parameter and its range (display units), inside the\n"
     "                         model's range (describe lists it); NAME alone: that whole range\n"
-    "  --start S              trivial|default (the model's default state), trim (equilibrium\n"
-    "                         trim from the default state), FILE.json (a results file: its\n"
-    "                         first special point, FILE.json#N for the N-th; or {\"state\":\n"
-    "                         {name: value}}). Not an equilibrium: Newton-corrected, and said.\n"
     "  --both                 continue in both directions from the start (else increasing)\n"
     "  --switch               switch branches at every BP found; include those branches\n"
     "  --discover             also search for disconnected branches: multi-start Newton and\n"
@@ -42,6 +40,7 @@ const char* const kHelp =
     "  --show STATE           state shown in the summary (default: the first state)\n"
     "Exit status: 0 with points, 1 when no point converged (e.g. stop not-converging: the\n"
     "reason on stderr; the files are still written), 2 for bad input.\n";
+    "Start:\n";
 
 const char* const kExample =
     "\nExample:\n"
@@ -50,6 +49,7 @@ const char* const kExample =
 
 std::vector<OptionSpec> specs() {
     auto s = continuationOptionSpecs();
+    for (OptionSpec o : trimConditionSpecs()) s.push_back(o);
     for (OptionSpec o : std::vector<OptionSpec>{{"free"}, {"start"}, {"both", false}, {"switch", false},
                                                 {"discover", false}, {"starts"}, {"output"},
                                                 {"special"}, {"show"}})
@@ -77,6 +77,7 @@ std::string summary(const core::DynamicalSystem& sys, const std::vector<cont::Br
 }
 
 int run(const std::vector<std::string>& argv) {
+    const RunClock clock;
     const Arguments args(argv, specs(), "continue");
     if (!args.positionals().empty())
         throw InputError("unexpected argument '" + args.positionals().front() + "' (see --help)");
@@ -87,15 +88,15 @@ int run(const std::vector<std::string>& argv) {
     const auto& sys = *loaded.system;
     const ParameterRange free = parseParameterRange(sys, args.required("free"), "--free", true);
     const cont::ContinuationOptions options = continuationOptionsFrom(args);
-    Vector p = loaded.parameters;
-    std::string note;
+    const std::string start = args.value("start").value_or("trivial");
+    const StartPoint from = startPoint(loaded, args, start);
+    Vector p = from.parameters;
+    std::string note = from.note;
     if (p[free.index] < free.min || p[free.index] > free.max) {
         p[free.index] = std::clamp(p[free.index], free.min, free.max);
-        note = free.name + " started at the range end; ";
+        note += std::string(note.empty() ? "" : "; ") + free.name + " started at the range end";
     }
-    std::string start_note;
-    const Vector x0 = startState(loaded, p, args.value("start").value_or("trivial"), start_note);
-    note += start_note;
+    const Vector x0 = equilibriumStart(loaded, from.state, p, start, note);
     Eigen::Index shown = 0;
     if (auto s = args.value("show")) shown = sys.requireStateIndex(*s);
 
@@ -134,6 +135,8 @@ int run(const std::vector<std::string>& argv) {
                             {"max", sys.parameters()[static_cast<std::size_t>(free.index)].toDisplay(free.max)}};
         j["run"]["branch_origins"] = origins;
         j["run"]["note"] = note;
+        j["run"]["start"] = from.record;
+        j["run"]["compute_seconds"] = clock.seconds();
         an::writeJson(*sp, j);
     }
     // One line: the summary, then what was done to the start (if anything).
@@ -152,7 +155,9 @@ int run(const std::vector<std::string>& argv) {
 }
 
 const RegisterCommand registration({"continue", "one-parameter continuation of equilibria (branches, stability, LP/HB/BP)",
-                                    std::string(kHelp) + kContinuationOptionsHelp + kExample, run});
+                                    std::string(kHelp) + kStartHelp + kTrimConditionHelp + "Model and continuation:\n" +
+                                        kContinuationOptionsHelp + kExample,
+                                    run});
 
 }  // namespace
 }  // namespace spinscape::app

@@ -97,7 +97,11 @@ const std::map<std::string, Check>& checks() {
              if (!core::parseTrimCondition(v))
                  throw InputError(w + ": " + quoted(v) + " is not level, climb, turn, roll or equilibrium");
          }},
-        {"init", oneOf({"trim", "equilibrium", "default", "state", "branch"})},
+        // a start word, or a result FILE[#SELECTOR] / inline JSON read later (docs/pipeline.md)
+        {"init", [](const std::string& v, const std::string& w) {
+             if (v.find_first_of("./#{") == std::string::npos)
+                 oneOf({"trim", "equilibrium", "default", "state", "branch"})(v, w + " (or FILE[#SELECTOR])");
+         }},
         {"view", oneOf({"three-quarter", "rear"})},
     };
     return table;

@@ -8,6 +8,8 @@
 
 #include "cli/Command.h"
 #include "cli/ContinuationCli.h"
+#include "cli/RunRecord.h"
+#include "cli/StartOptions.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/analysis/SurfaceIO.h"
 #include "spinscape/core/continuation/ResultIO.h"
@@ -30,8 +32,9 @@ const char* const kHelp =
     "--special file of `spinscape continue`), or through a simulated oscillation that closes\n"
     "on itself, by orthogonal collocation (NTST x NCOL), with Floquet multipliers, stability\n"
     "and the folds (LPC), period doublings (PD) and Neimark-Sacker points (NS) of the family.\n\n"
-    "  --from FILE.json#SEL   SEL: N (the N-th special point, 0-based), HB (the first HB) or\n"
-    "                         HB:K (the K-th HB, 0-based); the file's run record names the model\n"
+    "  --from FILE.json#SEL   a Hopf point of a continuation result, in the selector grammar of\n"
+    "                         every start option (docs/pipeline.md): HB (the default), HB2,\n"
+    "                         HB,delta_a=2; the file's run record names the model\n"
     "  --history FILE.csv     a `spinscape simulate` time history (t[s] and the states, display\n"
     "                         units) whose last stretch closes on itself; needs --model, --free\n"
     "  --free NAME=LO:HI      free parameter and range (display units); with --from the\n"
@@ -85,41 +88,10 @@ std::vector<OptionSpec> specs() {
             {"no-orbits", false}};
 }
 
-/// "FILE.json#SEL" -> the file and the index of the chosen special point. The one place that
-/// reads the selector, so a general selector grammar can replace it.
-struct FromSelection {
-    std::string path;
-    std::size_t index = 0;
-};
-FromSelection selectFrom(const std::string& text, const nlohmann::json& file_json_or_null,
-                         bool resolve) {
-    FromSelection s;
+/// The file part of "FILE.json#SEL" (the selector is read by startFromResult).
+std::string fromFile(const std::string& text) {
     const auto hash = text.rfind('#');
-    s.path = hash == std::string::npos ? text : text.substr(0, hash);
-    if (!resolve) return s;
-    const std::string sel = hash == std::string::npos ? "HB" : text.substr(hash + 1);
-    const nlohmann::json& sps = file_json_or_null.at("special_points");
-    if (!sel.empty() && std::isdigit(static_cast<unsigned char>(sel[0]))) {
-        const int n = static_cast<int>(parseNumber(sel, "--from #N"));
-        if (n < 0 || static_cast<std::size_t>(n) >= sps.size())
-            throw InputError("--from " + text + ": the file has " + std::to_string(sps.size()) +
-                             " special points");
-        s.index = static_cast<std::size_t>(n);
-        return s;
-    }
-    const auto colon = sel.find(':');
-    const std::string label = sel.substr(0, colon);
-    const int k = colon == std::string::npos
-                      ? 0
-                      : static_cast<int>(parseNumber(sel.substr(colon + 1), "--from #LABEL:K"));
-    int seen = 0;
-    for (std::size_t i = 0; i < sps.size(); ++i)
-        if (sps[i].value("type", std::string()) == label && seen++ == k) {
-            s.index = i;
-            return s;
-        }
-    throw InputError("--from " + text + ": the file has " + std::to_string(seen) + " " + label +
-                     " points (selector N, HB or HB:K)");
+    return hash == std::string::npos ? text : text.substr(0, hash);
 }
 
 nlohmann::json readJsonFile(const std::string& path) {
@@ -240,32 +212,29 @@ int run(const std::vector<std::string>& argv) {
     checkOutputs(args, {"output", "special"});
     const cyc::CycleOptions options = optionsFrom(args);
     nlohmann::json file;
-    FromSelection from;
-    if (args.has("from")) {
-        from = selectFrom(*args.value("from"), file, false);
-        file = readJsonFile(from.path);
-        from = selectFrom(*args.value("from"), file, true);
-    }
+    if (args.has("from")) file = readJsonFile(fromFile(*args.value("from")));
     const LoadedSystem loaded = systemFor(args, args.has("from") ? &file : nullptr);
     const auto& sys = *loaded.system;
     const ParameterRange range = freeRange(args, sys, args.has("from") ? &file : nullptr);
     cyc::CycleProblem problem{loaded.system, range.index, loaded.parameters, range.min, range.max};
     cyc::CycleStart start;
+    nlohmann::json start_record;
     if (args.has("from")) {
-        const std::string where = from.path + ": /special_points/" + std::to_string(from.index);
-        const cont::SpecialPoint sp =
-            cont::specialPointFromJson(file["special_points"][from.index], where);
-        if (sp.parameters.size() != sys.parameterCount() || sp.state.size() != sys.stateCount())
-            throw InputError(where + ": sizes do not match model " + sys.name());
-        problem.parameters = sp.parameters;
-        const double lambda = sp.parameters[range.index];
+        // The one selector grammar of every start (docs/pipeline.md); no selector: the first HB.
+        std::string reference = *args.value("from");
+        if (reference.find('#') == std::string::npos) reference += "#HB";
+        const ResultStart from = startFromResult("--from", reference, sys, loaded.state,
+                                                 loaded.parameters, loaded.assigned);
+        start_record = from.record;
+        problem.parameters = from.parameters;
+        const double lambda = from.parameters[range.index];
         if (lambda < range.min || lambda > range.max)
             throw InputError("--free " + range.name +
                              ": the range does not contain the point's value");
         try {
-            start = cyc::startAtHopf(problem, options, sp.state, lambda);
+            start = cyc::startAtHopf(problem, options, from.state, lambda);
         } catch (const InputError& e) {
-            throw InputError(where + " (" + std::string(cont::label(sp.type)) + "): " + e.what());
+            throw InputError("--from " + reference + ": " + e.what());
         }
     } else {
         start = historyStart(problem, options, *args.value("history"), args.has("down") ? -1 : 1);
@@ -287,6 +256,7 @@ int run(const std::vector<std::string>& argv) {
         for (const auto& f : families)
             r["families"].push_back(cyc::toJson(sys, f, !args.has("no-orbits")));
         r["run"] = runRecord("cycles", argv, loaded);
+        if (!start_record.is_null()) r["run"]["start"] = start_record;
         r["run"]["free"] = {
             {"name", range.name},
             {"min", sys.parameters()[static_cast<std::size_t>(range.index)].toDisplay(range.min)},

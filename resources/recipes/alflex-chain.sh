@@ -16,10 +16,9 @@ cd "${1:-out/alflex-chain}"
   --show p --special branch.json --output branch.csv
 # 3. The fold curve from the first fold point (LP1), over the elevator.
 "$spinscape" curve --from 'branch.json#LP1' --free delta_e=-2:8 --special fold.json --output fold.csv
-# 4. LEAD: enable when `spinscape cycles` lands (app/cli/CyclesCommand.cpp): the limit cycles
-#    born at the first Hopf point, its --from resolved by startFromResult like every start.
-#    The test checks this joint when cycles.json exists.
-# "$spinscape" cycles --from 'branch.json#HB1' --special cycles.json --output cycles.csv
+# 4. The limit cycles born at the first Hopf point (HB1), its --from resolved like every
+#    start; a short family (--max-steps) keeps the recipe quick (docs/cycles.md).
+"$spinscape" cycles --from 'branch.json#HB1' --max-steps 30 --special cycles.json --output cycles.csv
 # 5. A simulation from the steady roll nearest p = 300 deg/s (its delta_a and delta_e come
 #    along), nudged by 5 deg/s of roll rate.
 "$spinscape" simulate --model alflex --init 'branch.json#p=300' --perturb p=5 --duration 20 \

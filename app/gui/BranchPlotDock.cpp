@@ -108,12 +108,18 @@ BranchPlotDock::BranchPlotDock(StudyController& controller, Selection& selection
         if (e->buttons() != Qt::NoButton) user_moved_ = true;
     });
     for (auto* box : {x_box_, y_box_})
-        connect(box, &QComboBox::activated, this, [this] { redraw(true); });
+        connect(box, &QComboBox::activated, this, [this] {
+            axes_chosen_ = true;
+            redraw(true);
+        });
     connect(panel_, &widgets::PlotPanel::pointPicked, this, &BranchPlotDock::onPicked);
     connect(&selection_, &Selection::changed, this, &BranchPlotDock::updateHighlight);
     connect(&controller_, &StudyController::resultChanged, this, [this](int id) {
         const auto* c = controller_.study().find(id);
         if (!c || !system_ || !(c->model == model_)) return;
+        // Until the user picks axes, x is the free parameter of the latest branch.
+        if (c->kind == study::ComputationKind::Continuation && !axes_chosen_)
+            x_box_->setCurrentIndex(static_cast<int>(c->continuation.problem.free_parameter));
         if (c->kind == study::ComputationKind::Continuation || c->kind == study::ComputationKind::Curve)
             redraw(false);
     });
@@ -125,6 +131,7 @@ void BranchPlotDock::showModel(const study::ModelRef& model) {
     system_ = controller_.study().model(model);
     fillAxisLists();
     user_moved_ = false;
+    axes_chosen_ = false;
     redraw(true);
 }
 
@@ -153,6 +160,7 @@ bool BranchPlotDock::setAxes(const std::string& x_name, const std::string& y_nam
         return false;
     };
     const bool ok = choose(x_box_, x_name) && choose(y_box_, y_name);
+    axes_chosen_ = true;
     redraw(true);
     return ok;
 }

@@ -59,7 +59,8 @@ private:
     core::study::ModelRef model_;
     std::shared_ptr<const core::DynamicalSystem> system_;
     std::vector<Target> targets_;
-    bool user_moved_ = false;  ///< zoomed or panned since the last reset
+    bool user_moved_ = false;
+    bool axes_chosen_ = false;  ///< by the user (or setAxes): no longer follow the free parameter  ///< zoomed or panned since the last reset
 };
 
 }  // namespace spinscape::app

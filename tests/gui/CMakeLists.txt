@@ -14,7 +14,7 @@ file(GLOB gui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(spinscape_gui_tests ${gui_test_sources})
 target_include_directories(spinscape_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli)
 target_link_libraries(spinscape_gui_tests PRIVATE
-  spinscape::render_glx_shim ${SPINSCAPE_OSMESA_FIRST} spinscape_app spinscape::widgets spinscape::render spinscape::core
+  spinscape::render_glx_shim ${SPINSCAPE_OSMESA_FIRST} ${SPINSCAPE_STUDIO_OBJECTS} spinscape::widgets spinscape::render spinscape::core
   Qt6::Test GTest::gtest spinscape_warnings)
 set_target_properties(spinscape_gui_tests PROPERTIES ENABLE_EXPORTS ON)
 target_include_directories(spinscape_gui_tests PRIVATE ${SPINSCAPE_TEST_PATHS_DIR})

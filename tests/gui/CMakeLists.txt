@@ -29,7 +29,7 @@ if(SPINSCAPE_BUILD_BENCHMARKS)
   foreach(source ${gui_bench_sources})
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE spinscape::render_glx_shim ${SPINSCAPE_OSMESA_FIRST} spinscape_app
+    target_link_libraries(${name} PRIVATE spinscape::render_glx_shim ${SPINSCAPE_OSMESA_FIRST} ${SPINSCAPE_STUDIO_OBJECTS}
       Qt6::Test benchmark::benchmark spinscape_warnings)
     set_target_properties(${name} PROPERTIES ENABLE_EXPORTS ON)
     target_include_directories(${name} PRIVATE ${SPINSCAPE_TEST_PATHS_DIR})

@@ -45,7 +45,9 @@ ParameterRange parseParameterRange(const core::DynamicalSystem& system, const st
     r.index = *k;
     const core::Variable& v = system.parameters()[static_cast<std::size_t>(r.index)];
     const double lo_model = v.toDisplay(v.lower), hi_model = v.toDisplay(v.upper);
-    const std::string model_range = "[" + shortNumber(lo_model) + ", " + shortNumber(hi_model) + "] " + v.display_unit;
+    std::ostringstream range_text;  // a stream: GCC 12 -O3 warns falsely (-Wrestrict) on "[" + string
+    range_text << '[' << shortNumber(lo_model) << ", " << shortNumber(hi_model) << "] " << v.display_unit;
+    const std::string model_range = range_text.str();
     if (eq == std::string::npos) {
         if (!std::isfinite(v.lower) || !std::isfinite(v.upper))
             throw InputError(option + " " + r.name + ": the model gives no range for " + r.name +

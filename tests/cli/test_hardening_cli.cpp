@@ -52,7 +52,7 @@ TEST(HardeningCli, BasinChunksMergeOnceEachAndBadChunksAreRefused) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     for (int k = 0; k < 2; ++k) {
         const std::string n = std::to_string(k);
-        r = spinscape({"basin", "--job", job + "." + n + ".json", "--json", (d / ("r" + n + ".json")).string(),
+        r = spinscape({"basin", "--job", job + "." + n + ".json", "--json", (d / std::string("r").append(n).append(".json")).string(),
                        "--threads", "1"});
         ASSERT_EQ(r.exit_code, 0) << r.err;
     }

@@ -13,15 +13,18 @@ namespace {
 
 using nlohmann::json;
 
+// "c<k>"; built with append(): GCC 12 -O3 warns falsely (-Wrestrict) on "c" + string.
+std::string c(int k) { return std::string("c").append(std::to_string(k)); }
+
 json chainModel(int n) {
     // c0 = 1, c_k = c_{k-1} + 1 written from the end, so c_{n-1} = n. The old pass-based
     // resolution needed n passes over n expressions (1,000 took 59 s).
     json constants = json::object();
     constants["c0"] = 1.0;
-    for (int k = 1; k < n; ++k) constants["c" + std::to_string(k)] = "c" + std::to_string(k - 1) + " + 1";
+    for (int k = 1; k < n; ++k) constants[c(k)] = c(k - 1).append(" + 1");
     return {{"format", "spinscape-model"}, {"version", 1}, {"kind", "equations"}, {"name", "chain"},
             {"states", json::array({{{"name", "x"}}})}, {"parameters", json::array({{{"name", "a"}}})},
-            {"constants", constants}, {"rhs", {{"x", "a - c" + std::to_string(n - 1) + " * x"}}}};
+            {"constants", constants}, {"rhs", {{"x", std::string("a - ").append(c(n - 1)).append(" * x")}}}};
 }
 
 TEST(ConstantChains, ThousandsOfChainedConstantsResolveToTheirValues) {

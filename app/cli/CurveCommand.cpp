@@ -88,8 +88,8 @@ LoadedSystem systemFor(const Arguments& args, const nlohmann::json& j, const std
     else if (j.contains("run") && j["run"].contains("model")) a = {"--model", j["run"]["model"].get<std::string>()};
     else throw InputError("--from " + path + ": no /run/model recorded; give --model");
     if (auto f = args.value("formulation")) a.insert(a.end(), {"--formulation", *f});
-    else if (!args.has("model") && j["run"].contains("formulation"))
-        a.insert(a.end(), {"--formulation", j["run"]["formulation"].get<std::string>()});
+    else if (!args.has("model") && j["run"].contains("formulation") && j["run"]["formulation"] != "")
+        a.insert(a.end(), {"--formulation", j["run"]["formulation"].get<std::string>()});  // "" = default
     return loadSystem(Arguments(a, continuationOptionSpecs(), "curve"));
 }
 

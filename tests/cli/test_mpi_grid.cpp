@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -55,7 +56,7 @@ std::vector<std::string> mpirun(int ranks, std::vector<std::string> args) {
 // and settle in several places (both steady rolls, other equilibria).
 std::vector<std::string> basinArgs(const fs::path& csv, const fs::path& json) {
     return {"basin", "--model", "alflex", "--set", "delta_e=7", "--x", "p=-300:300:24", "--y", "r=-100:100:20",
-            "--duration", "20", "--find-equilibria", "16", "--chunk-cells", "16", "--threads", "1",
+            "--duration", "20", "--find-equilibria", "16", "--chunk-cells", "12", "--threads", "1",
             "--output", csv.string(), "--json", json.string()};
 }
 
@@ -99,16 +100,16 @@ TEST(MpiGrid, BasinOnThreeRanksEqualsTheSingleProcessRun) {
     EXPECT_GE(labelsIn(serial_csv).size(), 2u) << "a basin with one label compares nothing";
     EXPECT_EQ(slurp(serial_csv), slurp(mpi_csv));  // labels, t_end, period, distance
     EXPECT_EQ(readJson(serial_json).at("cells"), readJson(mpi_json).at("cells"));
-    // Work went to more than one rank: "basin: 30 chunks on 3 ranks (a, b, c)".
+    // Work went to more than one rank: "basin: 40 chunks on 3 ranks (a, b, c)".
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(three.err, m, std::regex(R"(30 chunks on 3 ranks \((\d+), (\d+), (\d+)\))")))
+    ASSERT_TRUE(std::regex_search(three.err, m, std::regex(R"(40 chunks on 3 ranks \((\d+), (\d+), (\d+)\))")))
         << three.err;
     int busy = 0, sum = 0;
     for (int k = 1; k <= 3; ++k) {
         busy += std::stoi(m[k]) > 0;
         sum += std::stoi(m[k]);
     }
-    EXPECT_EQ(sum, 30);
+    EXPECT_EQ(sum, 40);
     EXPECT_GE(busy, 2);
     EXPECT_EQ(countLines(three.out), countLines(one.out)) << "only rank 0 prints the summary";
 }
@@ -163,7 +164,7 @@ TEST(MpiGrid, KilledBasinResumesToTheSameResult) {
     waitpid(pid, &status, 0);
     const int recorded = chunkFiles(dir);
     ASSERT_GE(recorded, 3);
-    ASSERT_LT(recorded, 30) << "the run finished before it was killed";
+    ASSERT_LT(recorded, 40) << "the run finished before it was killed";
     args.push_back("--resume");
 #ifdef SPINSCAPE_TEST_MPI
     const auto resumed = runProcess(mpirun(3, args));  // a checkpoint moves between launchers
@@ -172,17 +173,17 @@ TEST(MpiGrid, KilledBasinResumesToTheSameResult) {
 #endif
     ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(resumed.err, m, std::regex(R"(resumed (\d+) of 30 chunks)"))) << resumed.err;
+    ASSERT_TRUE(std::regex_search(resumed.err, m, std::regex(R"(resumed (\d+) of 40 chunks)"))) << resumed.err;
     EXPECT_GE(std::stoi(m[1]), recorded);  // a chunk may have landed between count and kill
-    EXPECT_LT(std::stoi(m[1]), 30);
-    EXPECT_EQ(chunkFiles(dir), 30);
+    EXPECT_LT(std::stoi(m[1]), 40);
+    EXPECT_EQ(chunkFiles(dir), 40);
     const auto ref = runProcess(cmd(basinArgs(ref_csv, ref_json)));
     ASSERT_EQ(ref.exit_code, 0) << ref.err;
     EXPECT_EQ(slurp(ref_csv), slurp(out_csv));
     // A second resume finds everything done; another job refuses the folder.
     const auto again = runProcess(cmd(args));
     EXPECT_EQ(again.exit_code, 0) << again.err;
-    EXPECT_NE(again.err.find("resumed 30 of 30 chunks"), std::string::npos) << again.err;
+    EXPECT_NE(again.err.find("resumed 40 of 40 chunks"), std::string::npos) << again.err;
     auto other = args;
     other[std::find(other.begin(), other.end(), "--duration") - other.begin() + 1] = "21";
     const auto refused = runProcess(cmd(other));

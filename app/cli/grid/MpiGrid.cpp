@@ -14,6 +14,7 @@
 #include <exception>
 #include <iostream>
 #include <mutex>
+#include <numeric>
 #include <thread>
 
 #include "cli/grid/GridLedger.h"
@@ -119,6 +120,7 @@ void coordinate(const GridTask& task, const GridRunOptions& o, int threads, cons
         local_finished = true;
     });
     int workers = s.size - 1;
+    std::vector<int> tally(static_cast<std::size_t>(s.size), 0);  // chunks computed per rank
     for (;;) {
         bool busy = false;
         int flag = 0;
@@ -133,8 +135,10 @@ void coordinate(const GridTask& task, const GridRunOptions& o, int threads, cons
             int chunk = take();
             MPI_Send(&chunk, 1, MPI_INT, status.MPI_SOURCE, kAssignTag, MPI_COMM_WORLD);
             if (chunk < 0) --workers;
-            if (n > 0 && message[0] >= 0.0)
+            if (n > 0 && message[0] >= 0.0) {
+                ++tally[static_cast<std::size_t>(status.MPI_SOURCE)];
                 ledger.finish(static_cast<int>(message[0]), std::vector<double>(message.begin() + 1, message.end()));
+            }
         }
         std::deque<std::pair<int, std::vector<double>>> ready;
         bool local_over = false;
@@ -148,11 +152,16 @@ void coordinate(const GridTask& task, const GridRunOptions& o, int threads, cons
             }
         }
         for (auto& [k, data] : ready) ledger.finish(k, data);
+        tally[0] += static_cast<int>(ready.size());
         busy = busy || !ready.empty();
         if (workers == 0 && local_over && ready.empty()) break;
         if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     local.join();
+    std::cerr << task.name << ": " << std::accumulate(tally.begin(), tally.end(), 0) << " chunks on " << s.size
+              << " ranks (";
+    for (std::size_t r = 0; r < tally.size(); ++r) std::cerr << (r ? ", " : "") << tally[r];
+    std::cerr << ")\n";
 }
 
 }  // namespace

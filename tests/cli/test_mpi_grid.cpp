@@ -200,3 +200,34 @@ TEST(MpiGrid, BadCheckpointOptionsGiveOneLine) {
     EXPECT_EQ(countLines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
 }
+
+TEST(MpiGrid, ThreeAxisBasinIsOneTableWithAColumnPerAxis) {
+    auto args = [](const std::string& tag) {
+        return std::vector<std::string>{"basin", "--model", "alflex", "--set", "delta_e=7", "--x", "p=-300:300:6",
+                                        "--y", "r=-100:100:5", "--axis", "delta_a=-4:4:3", "--duration", "10",
+                                        "--equilibrium", "roll:p=100", "--chunk-cells", "10", "--threads", "1",
+                                        "--output", scratch("nd-" + tag + ".csv").string()};
+    };
+    const auto one = runProcess(cmd(args("1")));
+    ASSERT_EQ(one.exit_code, 0) << one.err;
+    std::ifstream in(scratch("nd-1.csv"));
+    std::string header, line;
+    std::getline(in, header);
+    EXPECT_EQ(header.rfind("i,j,p[deg/s],r[deg/s],delta_a[deg],label,", 0), 0u) << header;
+    std::set<std::string> delta_a;
+    int rows = 0;
+    while (std::getline(in, line)) {
+        std::stringstream s(line);
+        std::string field;
+        for (int k = 0; k < 5; ++k) std::getline(s, field, ',');
+        delta_a.insert(field);
+        ++rows;
+    }
+    EXPECT_EQ(rows, 6 * 5 * 3);
+    EXPECT_EQ(delta_a, (std::set<std::string>{"-4", "0", "4"}));
+#ifdef SPINSCAPE_TEST_MPI
+    const auto three = runProcess(mpirun(3, args("3")));
+    ASSERT_EQ(three.exit_code, 0) << three.err;
+    EXPECT_EQ(slurp(scratch("nd-1.csv")), slurp(scratch("nd-3.csv")));
+#endif
+}

@@ -60,6 +60,7 @@ std::vector<std::string> basinArgs(const fs::path& csv, const fs::path& json) {
             "--output", csv.string(), "--json", json.string()};
 }
 
+#ifdef SPINSCAPE_TEST_MPI
 std::set<std::string> labelsIn(const fs::path& csv) {
     std::ifstream in(csv);
     std::string line;
@@ -78,6 +79,7 @@ nlohmann::json readJson(const fs::path& f) {
     std::ifstream in(f);
     return nlohmann::json::parse(in);
 }
+#endif
 
 int chunkFiles(const fs::path& dir) {
     int n = 0;

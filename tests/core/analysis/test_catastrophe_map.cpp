@@ -145,5 +145,39 @@ TEST(CatastropheMap, BadGridOptionsNameTheProblem) {
     EXPECT_THROW(countEquilibriaGrid(*cusp, o), InputError);
 }
 
+TEST(CatastropheMap, RowsComputedApartInAnyOrderGiveTheCuspCounts) {
+    // countEquilibriaRow (issue 16): each row its own warm-start chain, so rows computed in
+    // reverse order into one grid equal rows computed forward, and match the discriminant.
+    auto cusp = normalForm("cusp");
+    CountGridOptions o;
+    o.parameter1 = cusp->requireParameterIndex("a");
+    o.parameter2 = cusp->requireParameterIndex("b");
+    o.parameter1_min = -2.0;
+    o.parameter1_max = 1.1;
+    o.parameter2_min = -1.0;
+    o.parameter2_max = 1.0;
+    o.steps1 = 21;
+    o.steps2 = 11;
+    o.parameters = cusp->defaultParameters();
+    o.discovery = oneDimensionalDiscovery(4.0);
+    CountGrid forward = emptyCountGrid(o), backward = emptyCountGrid(o);
+    EXPECT_EQ(forward.counts.minCoeff(), -1);
+    for (int j = 0; j < o.steps2; ++j) EXPECT_GT(countEquilibriaRow(*cusp, o, j, forward), 0);
+    for (int j = o.steps2 - 1; j >= 0; --j) countEquilibriaRow(*cusp, o, j, backward);
+    EXPECT_EQ(forward.counts, backward.counts);
+    EXPECT_EQ(forward.stable_counts, backward.stable_counts);
+    int checked = 0;
+    for (int j = 0; j < o.steps2; ++j)
+        for (int i = 0; i < o.steps1; ++i) {
+            const double a = forward.parameter1_values[i], b = forward.parameter2_values[j];
+            const double disc = 4 * a * a * a + 27 * b * b;
+            if (std::abs(disc) < 1e-3) continue;
+            ++checked;
+            EXPECT_EQ(forward.counts(j, i), disc < 0 ? 3 : 1) << "a=" << a << " b=" << b;
+        }
+    EXPECT_GT(checked, 200);
+    EXPECT_THROW(countEquilibriaRow(*cusp, o, o.steps2, forward), InputError);
+}
+
 }  // namespace
 }  // namespace spinscape::core::analysis

@@ -26,21 +26,26 @@ DiscoveryOptions oneDimensionalDiscovery(double half_width) {
     return d;
 }
 
-TEST(CatastropheMap, CuspCountsAreOneAndThreeAcrossTheDiscriminant) {
-    auto cusp = normalForm("cusp");
+/// The cusp's count grid over a in [-2, 1.1] (no node on the cusp point (0, 0), where the
+/// triple root makes Newton linear and the count ambiguous), b in [-1, 1].
+CountGridOptions cuspGrid(const DynamicalSystem& cusp, int steps1, int steps2) {
     CountGridOptions o;
-    o.parameter1 = cusp->requireParameterIndex("a");
-    o.parameter2 = cusp->requireParameterIndex("b");
-    // a in [-2, 1.1]: no node falls on the cusp point (0, 0), where the triple root makes
-    // Newton linear and the count ambiguous.
+    o.parameter1 = cusp.requireParameterIndex("a");
+    o.parameter2 = cusp.requireParameterIndex("b");
     o.parameter1_min = -2.0;
     o.parameter1_max = 1.1;
     o.parameter2_min = -1.0;
     o.parameter2_max = 1.0;
-    o.steps1 = 41;
-    o.steps2 = 41;
-    o.parameters = cusp->defaultParameters();
+    o.steps1 = steps1;
+    o.steps2 = steps2;
+    o.parameters = cusp.defaultParameters();
     o.discovery = oneDimensionalDiscovery(4.0);
+    return o;
+}
+
+TEST(CatastropheMap, CuspCountsAreOneAndThreeAcrossTheDiscriminant) {
+    auto cusp = normalForm("cusp");
+    const CountGridOptions o = cuspGrid(*cusp, 41, 41);
     const CountGrid g = countEquilibriaGrid(*cusp, o);
     int checked = 0;
     for (int j = 0; j < 41; ++j) {
@@ -149,17 +154,7 @@ TEST(CatastropheMap, RowsComputedApartInAnyOrderGiveTheCuspCounts) {
     // countEquilibriaRow (issue 16): each row its own warm-start chain, so rows computed in
     // reverse order into one grid equal rows computed forward, and match the discriminant.
     auto cusp = normalForm("cusp");
-    CountGridOptions o;
-    o.parameter1 = cusp->requireParameterIndex("a");
-    o.parameter2 = cusp->requireParameterIndex("b");
-    o.parameter1_min = -2.0;
-    o.parameter1_max = 1.1;
-    o.parameter2_min = -1.0;
-    o.parameter2_max = 1.0;
-    o.steps1 = 21;
-    o.steps2 = 11;
-    o.parameters = cusp->defaultParameters();
-    o.discovery = oneDimensionalDiscovery(4.0);
+    const CountGridOptions o = cuspGrid(*cusp, 21, 11);
     CountGrid forward = emptyCountGrid(o), backward = emptyCountGrid(o);
     EXPECT_EQ(forward.counts.minCoeff(), -1);
     for (int j = 0; j < o.steps2; ++j) EXPECT_GT(countEquilibriaRow(*cusp, o, j, forward), 0);

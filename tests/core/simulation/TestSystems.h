@@ -51,6 +51,12 @@ private:
     Eigen::Vector3d I_;
 };
 
+/// Root of x - x^3 + u = 0 (Bistable's equilibria) by Newton from a guess.
+inline double bistableRoot(double u, double x) {
+    for (int k = 0; k < 50; ++k) x -= (x - x * x * x + u) / (1.0 - 3.0 * x * x);
+    return x;
+}
+
 /// Bistable gradient system x' = x - x^3 + u, y' = -y (stable nodes at x = +-1 for u = 0,
 /// a saddle at the origin whose stable manifold x = 0 is the basin boundary).
 class Bistable : public DynamicalSystem {

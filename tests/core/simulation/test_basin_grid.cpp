@@ -14,16 +14,7 @@ using namespace spinscape::core;
 using namespace spinscape::core::test;
 
 namespace {
-/// Root of x - x^3 + u = 0 by Newton from a guess.
-double root(double u, double x) {
-    for (int k = 0; k < 50; ++k) x -= (x - x * x * x + u) / (1.0 - 3.0 * x * x);
-    return x;
-}
-Vector point(double x, double y) {
-    Vector v(2);
-    v << x, y;
-    return v;
-}
+Vector point(double x, double y) { return (Vector(2) << x, y).finished(); }
 /// Basin over initial (x, y) and the parameter u: three axes.
 BasinJob job3d() {
     Bistable sys;
@@ -53,7 +44,7 @@ TEST(BasinGrid, AThirdAxisMovesTheBoundaryToTheSaddle) {
     int checked = 0;
     for (int l = 0; l < 3; ++l) {
         const double u = job.more_axes[0].node(l);
-        const double saddle = root(u, 0.0);  // middle root: the boundary x = x*(u)
+        const double saddle = bistableRoot(u, 0.0);  // middle root: the boundary x = x*(u)
         for (int j = 0; j < 3; ++j)
             for (int i = 0; i < 25; ++i) {
                 const double x = job.x_axis.node(i);

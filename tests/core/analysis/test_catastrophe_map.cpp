@@ -26,21 +26,26 @@ DiscoveryOptions oneDimensionalDiscovery(double half_width) {
     return d;
 }
 
-TEST(CatastropheMap, CuspCountsAreOneAndThreeAcrossTheDiscriminant) {
-    auto cusp = normalForm("cusp");
+/// The cusp's count grid over a in [-2, 1.1] (no node on the cusp point (0, 0), where the
+/// triple root makes Newton linear and the count ambiguous), b in [-1, 1].
+CountGridOptions cuspGrid(const DynamicalSystem& cusp, int steps1, int steps2) {
     CountGridOptions o;
-    o.parameter1 = cusp->requireParameterIndex("a");
-    o.parameter2 = cusp->requireParameterIndex("b");
-    // a in [-2, 1.1]: no node falls on the cusp point (0, 0), where the triple root makes
-    // Newton linear and the count ambiguous.
+    o.parameter1 = cusp.requireParameterIndex("a");
+    o.parameter2 = cusp.requireParameterIndex("b");
     o.parameter1_min = -2.0;
     o.parameter1_max = 1.1;
     o.parameter2_min = -1.0;
     o.parameter2_max = 1.0;
-    o.steps1 = 41;
-    o.steps2 = 41;
-    o.parameters = cusp->defaultParameters();
+    o.steps1 = steps1;
+    o.steps2 = steps2;
+    o.parameters = cusp.defaultParameters();
     o.discovery = oneDimensionalDiscovery(4.0);
+    return o;
+}
+
+TEST(CatastropheMap, CuspCountsAreOneAndThreeAcrossTheDiscriminant) {
+    auto cusp = normalForm("cusp");
+    const CountGridOptions o = cuspGrid(*cusp, 41, 41);
     const CountGrid g = countEquilibriaGrid(*cusp, o);
     int checked = 0;
     for (int j = 0; j < 41; ++j) {
@@ -143,6 +148,30 @@ TEST(CatastropheMap, BadGridOptionsNameTheProblem) {
     o.steps1 = 5;
     o.parameter2 = 0;
     EXPECT_THROW(countEquilibriaGrid(*cusp, o), InputError);
+}
+
+TEST(CatastropheMap, RowsComputedApartInAnyOrderGiveTheCuspCounts) {
+    // countEquilibriaRow (issue 16): each row its own warm-start chain, so rows computed in
+    // reverse order into one grid equal rows computed forward, and match the discriminant.
+    auto cusp = normalForm("cusp");
+    const CountGridOptions o = cuspGrid(*cusp, 21, 11);
+    CountGrid forward = emptyCountGrid(o), backward = emptyCountGrid(o);
+    EXPECT_EQ(forward.counts.minCoeff(), -1);
+    for (int j = 0; j < o.steps2; ++j) EXPECT_GT(countEquilibriaRow(*cusp, o, j, forward), 0);
+    for (int j = o.steps2 - 1; j >= 0; --j) countEquilibriaRow(*cusp, o, j, backward);
+    EXPECT_EQ(forward.counts, backward.counts);
+    EXPECT_EQ(forward.stable_counts, backward.stable_counts);
+    int checked = 0;
+    for (int j = 0; j < o.steps2; ++j)
+        for (int i = 0; i < o.steps1; ++i) {
+            const double a = forward.parameter1_values[i], b = forward.parameter2_values[j];
+            const double disc = 4 * a * a * a + 27 * b * b;
+            if (std::abs(disc) < 1e-3) continue;
+            ++checked;
+            EXPECT_EQ(forward.counts(j, i), disc < 0 ? 3 : 1) << "a=" << a << " b=" << b;
+        }
+    EXPECT_GT(checked, 200);
+    EXPECT_THROW(countEquilibriaRow(*cusp, o, o.steps2, forward), InputError);
 }
 
 }  // namespace

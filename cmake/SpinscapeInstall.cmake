@@ -15,6 +15,9 @@ add_custom_target(spinscape_man_page ALL DEPENDS ${SPINSCAPE_MAN_PAGE})
 
 install(TARGETS spinscape RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS spinscape-studio RUNTIME DESTINATION ${SPINSCAPE_STUDIO_DIR})
+if(TARGET spinscape-mpi)  # SPINSCAPE_MPI: exec'd by bin/spinscape under mpirun/srun
+  install(TARGETS spinscape-mpi RUNTIME DESTINATION ${SPINSCAPE_STUDIO_DIR})
+endif()
 install(DIRECTORY ${SPINSCAPE_RESOURCE_DIR}/ DESTINATION ${SPINSCAPE_RESOURCE_SUBDIR}
         PATTERN desktop EXCLUDE)
 install(FILES ${SPINSCAPE_RESOURCE_DIR}/desktop/spinscape.desktop

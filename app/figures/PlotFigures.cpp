@@ -37,7 +37,6 @@ void addBranchSeries(widgets::PlotPanel& panel, const core::CsvTable& table, std
     const auto y = table.numbers(y_col);
     const auto branch_col = table.find("branch");
     const auto stability_col = table.require("stability");
-    const auto special_col = table.find("special");
     widgets::PlotSeries current;
     std::string current_branch, current_stability;
     auto flush = [&] {
@@ -47,7 +46,6 @@ void addBranchSeries(widgets::PlotPanel& panel, const core::CsvTable& table, std
     };
     for (std::size_t r = 0; r < table.rows.size(); ++r) {
         const auto& row = table.rows[r];
-        if (special_col && !row[*special_col].empty()) continue;  // marker rows
         if (!std::isfinite(x[r]) || !std::isfinite(y[r])) continue;
         const std::string branch = branch_col ? row[*branch_col] : "0";
         const std::string stability = row[stability_col];

@@ -48,6 +48,15 @@ CorrectorResult ArcCorrector::correct(const Vector& u_ref, const Vector& row, do
     CorrectorResult result;
     const Eigen::Index neq = DG_.rows();
     if (!evaluateAt(u)) return result;
+    // Already a solution (e.g. a start exactly on a fold or BP, where the system with the
+    // parameter held is singular): nothing to correct.
+    const double size = 1.0 + norm(u);
+    if (G_.lpNorm<Eigen::Infinity>() <= 1e-3 * tolerance_ * size &&
+        std::abs(row.dot(u - u_ref) - target) <= 1e-3 * tolerance_ * size) {
+        du_.setZero();
+        result.converged = true;
+        return result;
+    }
     for (int it = 1; it <= max_iterations_; ++it) {
         A_.topRows(neq) = DG_;
         A_.row(m_ - 1) = row.transpose();

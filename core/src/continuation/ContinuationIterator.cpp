@@ -51,8 +51,7 @@ StepOutcome ContinuationIterator::Impl::finish(StopReason why, const std::string
     // AUTO labels the last point of every run EP; bounds get an exactly located EP instead.
     const bool has_end = !branch.special_points.empty() &&
                          branch.special_points.back().type == SpecialPointType::EP &&
-                         branch.special_points.back().bracket_indices[0] + 1 ==
-                             branch.points.size();
+                         branch.special_points.back().point_index + 1 == branch.points.size();
     if (!branch.points.empty() && !has_end) {
         const BranchPoint& last = branch.points.back();
         Vector u(n + 1);
@@ -60,6 +59,7 @@ StepOutcome ContinuationIterator::Impl::finish(StopReason why, const std::string
         SpecialPoint ep = describe(SpecialPointType::EP, u);
         ep.bracket = {last.parameter, last.parameter};
         ep.bracket_indices = {branch.points.size() - 1, branch.points.size() - 1};
+        ep.point_index = branch.points.size() - 1;
         ep.bracket_arclength = {last.arclength, last.arclength};
         ep.arclength = last.arclength;
         ep.converged = true;
@@ -107,9 +107,38 @@ std::size_t ContinuationIterator::Impl::record(const Vector& u, const Vector& t,
     point.continuation_variable = stepper->lastVariable();
     tests_here.unstable_complex = point.stability.n_unstable_complex;
     tests_here.unstable_real = point.stability.n_unstable_real;
+    tests_here.critical_complex = point.stability.n_critical_complex;
     tests = tests_here;
+    ++computed_points;
     branch.points.push_back(std::move(point));
     return branch.points.size() - 1;
+}
+
+bool ContinuationIterator::Impl::startTangent(Vector& t, double& det) {
+    // Initial tangent: the null vector of [F, f_lambda] (regular even at a fold).
+    ArcCorrector& corrector = stepper->corrector();
+    Eigen::JacobiSVD<Matrix> svd(corrector.jacobian(), Eigen::ComputeFullV);
+    const double sense = static_cast<double>(static_cast<int>(direction));
+    Vector guess = svd.matrixV().col(n);
+    const Vector& sv = svd.singularValues();
+    if (n > 0 && !(sv[n - 1] > 1e-10 * sv[0])) {
+        // A start on a BP: the null space is two-dimensional and the bordered system singular.
+        // Follow the null direction closest to the free parameter's axis (scaled); det = 0
+        // reports the BP at the start.
+        const Vector phi1 = svd.matrixV().col(n), phi2 = svd.matrixV().col(n - 1);
+        guess = phi1 * phi1[n] + phi2 * phi2[n];
+        if (!(corrector.norm(guess) > 0.0)) guess = phi1;
+        Eigen::Index lead = n;
+        if (std::abs(guess[n]) < 1e-8) guess.cwiseAbs().maxCoeff(&lead);
+        if (guess[lead] * sense < 0.0) guess = -guess;
+        t = guess / corrector.norm(guess);
+        det = 0.0;
+        return t.allFinite();
+    }
+    Eigen::Index lead = n;
+    if (std::abs(guess[n]) < 1e-8) guess.cwiseAbs().maxCoeff(&lead);
+    if (guess[lead] * sense < 0.0) guess = -guess;
+    return corrector.tangent(guess, t, det);
 }
 
 StepOutcome ContinuationIterator::Impl::start() {
@@ -129,18 +158,10 @@ StepOutcome ContinuationIterator::Impl::start() {
                           "Newton did not converge from the start point at fixed " +
                               problem.system->parameters()[k].name);
         }
-        // Initial tangent: the null vector of [F, f_lambda] (regular even at a fold).
-        Eigen::JacobiSVD<Matrix> svd(corrector.jacobian(), Eigen::ComputeFullV);
-        Vector guess = svd.matrixV().col(n);
-        const double sense = static_cast<double>(static_cast<int>(direction));
-        Eigen::Index lead = n;
-        if (std::abs(guess[n]) < 1e-8) guess.cwiseAbs().maxCoeff(&lead);
-        if (guess[lead] * sense < 0.0) guess = -guess;
         double det = 0.0;
-        if (!corrector.tangent(guess, t, det)) {
-            return finish(StopReason::Singular, "no tangent at the start point");
-        }
+        if (!startTangent(t, det)) return finish(StopReason::Singular, "no tangent at the start point");
         first.valid = true;
+        first.at_start = true;
         first.fold = t[n];
         first.branch = det;
     }
@@ -184,11 +205,16 @@ StepOutcome ContinuationIterator::Impl::advance() {
             bound = limit;
         }
     };
-    if (u_next[n] > problem.parameter_max) consider(n, problem.parameter_max);
-    if (u_next[n] < problem.parameter_min) consider(n, problem.parameter_min);
+    // A step landing exactly on a bound ends there too (theta = 1).
+    if (u_next[n] >= problem.parameter_max) consider(n, problem.parameter_max);
+    if (u_next[n] <= problem.parameter_min) consider(n, problem.parameter_min);
     for (Eigen::Index i = 0; i < n; ++i) {
-        if (u_next[i] > hi[i]) consider(i, hi[i]);
-        if (u_next[i] < lo[i]) consider(i, lo[i]);
+        if (u_next[i] >= hi[i]) consider(i, hi[i]);
+        if (u_next[i] <= lo[i]) consider(i, lo[i]);
+    }
+    // Already on the bound (a start there, heading out): the last point is the end point.
+    if (which >= 0 && theta == 0.0) {
+        return finish(which == n ? StopReason::BoundReached : StopReason::StateBoundReached);
     }
     if (which >= 0) {
         Vector guess = u_prev + theta * (u_next - u_prev);
@@ -209,6 +235,7 @@ StepOutcome ContinuationIterator::Impl::advance() {
     computeStability(probe);
     next.unstable_complex = probe.stability.n_unstable_complex;
     next.unstable_real = probe.stability.n_unstable_real;
+    next.critical_complex = probe.stability.n_critical_complex;
     const double sigma_end = corrector.dot(u_next - stepper->u(), stepper->t());
     const std::size_t before = branch.special_points.size();
     if (options.detection == DetectionLevel::Detect || options.detection == DetectionLevel::Locate) {
@@ -227,13 +254,14 @@ StepOutcome ContinuationIterator::Impl::advance() {
         ep.arclength = arclength;
         ep.bracket_arclength = {arclength, arclength};
         ep.bracket_indices = {out.point_index, out.point_index};
+        ep.point_index = out.point_index;
         ep.converged = true;
         ep.note = which == n ? problem.system->parameters()[k].name + " bound"
                              : problem.system->states()[which].name + " bound";
         branch.special_points.push_back(std::move(ep));
         finish(which == n ? StopReason::BoundReached : StopReason::StateBoundReached);
         out.stop = reason;
-    } else if (static_cast<int>(branch.points.size()) >= options.max_steps) {
+    } else if (computed_points >= options.max_steps) {
         finish(StopReason::MaxSteps);
         out.stop = reason;
     }

@@ -1,7 +1,6 @@
-// Two-parameter continuation of fold and Hopf points with codimension-two events:
-// fold curve: CP (fold coefficient a changes sign), BT (<w, v> -> 0), ZH (a complex pair
-// crosses the imaginary axis); Hopf curve: BT (kappa = omega^2 -> 0), GH (l1 changes sign),
-// ZH (det F / kappa changes sign: a real eigenvalue crosses 0 while the pair is +-i omega).
+// Two-parameter continuation of fold and Hopf points: the step loop (predict, correct, test,
+// record), with the end on a parameter or state bound located on the bound (EP) as on
+// branches. Events: CurveEvents.cpp.
 
 #include "spinscape/core/continuation/CurveIterator.h"
 
@@ -9,309 +8,200 @@
 #include <algorithm>
 #include <cmath>
 
+#include "CurveIteratorImpl.h"
 #include "IteratorSupport.h"
 #include "spinscape/core/Error.h"
-#include "spinscape/core/continuation/AugmentedSystems.h"
 #include "spinscape/core/continuation/ContinuationProblem.h"
-#include "spinscape/core/continuation/EventLocator.h"
-#include "spinscape/core/continuation/NormalForms.h"
 
 namespace spinscape::core::continuation {
 
-namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-struct CurveTests {
-    bool valid = false;
-    double cp = kNaN, bt = kNaN, gh = kNaN, zh = kNaN;
-    int unstable_complex = 0;
-    int unstable_real = 0;
-};
-bool signChange(double a, double b) { return std::isfinite(a) && std::isfinite(b) && a * b < 0.0; }
-/// ZH on a fold curve: a complex pair crosses the axis; a real collision UU -> L does not count.
-bool pairMayHaveCrossed(const CurveTests& a, const CurveTests& b) {
-    return detail::pairMayHaveCrossed(a.unstable_real, a.unstable_complex, b.unstable_real,
-                                      b.unstable_complex);
+CurveIterator::Impl::Impl(CurveProblem p, ContinuationOptions o)
+    : problem(std::move(p)), options(std::move(o)) {
+    problem.validate();
+    options.validate();
+    const DynamicalSystem& sys = *problem.system;
+    n = sys.stateCount();
+    std::vector<Eigen::Index> free{problem.free_parameters[0], problem.free_parameters[1]};
+    const Scaling scaling = resolveScaling(sys, options);
+    const bool is_fold = problem.type == CurveType::Fold;
+    const Eigen::Index m = is_fold ? n + 2 : 2 * n + 3;
+    ip1 = m - 2;
+    ip2 = m - 1;
+    weights = Vector::Ones(m);
+    weights.head(n) = scaling.state.array().square().inverse().matrix();
+    weights[ip1] = 1.0 / std::pow(scaling.parameter[free[0]], 2);
+    weights[ip2] = 1.0 / std::pow(scaling.parameter[free[1]], 2);
+    if (is_fold) {
+        fold = std::make_unique<FoldEquations>(sys, free, problem.parameters);
+        equations = fold.get();
+    } else {
+        hopf = std::make_unique<HopfEquations>(sys, free, problem.parameters);
+        equations = hopf.get();
+    }
+    stepper = std::make_unique<ArcStepper>(*equations, weights, options);
+    lo = problem.state_min.size() ? problem.state_min : Vector::Constant(n, -INFINITY);
+    hi = problem.state_max.size() ? problem.state_max : Vector::Constant(n, INFINITY);
+    for (Eigen::Index i = 0; problem.state_min.size() == 0 && i < n; ++i) lo[i] = sys.states()[i].lower;
+    for (Eigen::Index i = 0; problem.state_max.size() == 0 && i < n; ++i) hi[i] = sys.states()[i].upper;
+    eigen = EigenvalueSolver(n);
+    F = Matrix::Zero(n, n);
+    p_work = problem.parameters;
+    curve.system_name = sys.name();
+    curve.type = problem.type;
+    curve.free_parameters = problem.free_parameters;
+    curve.parameters = problem.parameters;
+    curve.state_scale = scaling.state;
+    curve.parameter_scale = {scaling.parameter[free[0]], scaling.parameter[free[1]]};
+    curve.options = options;
 }
-}  // namespace
 
-struct CurveIterator::Impl {
-    CurveProblem problem;
-    ContinuationOptions options;
-    Direction direction = Direction::Forward;
-    Eigen::Index n = 0, ip1 = 0, ip2 = 0;
-    std::unique_ptr<FoldEquations> fold;
-    std::unique_ptr<HopfEquations> hopf;
-    CurveEquations* equations = nullptr;
-    std::unique_ptr<ArcStepper> stepper;
-    Vector weights, lo, hi, p_work;
-    EigenvalueSolver eigen;
-    Matrix F;
-    Curve curve;
-    CurveTests tests;
-    double arclength = 0.0;
-    bool started = false, finished = false;
-    StopReason reason = StopReason::None;
-    const std::atomic<bool>* external_cancel = nullptr;
-    std::atomic<bool> cancel_requested{false};
+const Vector& CurveIterator::Impl::paramsOf(const Vector& u) {
+    p_work[problem.free_parameters[0]] = u[ip1];
+    p_work[problem.free_parameters[1]] = u[ip2];
+    return p_work;
+}
 
-    Impl(CurveProblem p, ContinuationOptions o) : problem(std::move(p)), options(std::move(o)) {
-        problem.validate();
-        options.validate();
-        const DynamicalSystem& sys = *problem.system;
-        n = sys.stateCount();
-        std::vector<Eigen::Index> free{problem.free_parameters[0], problem.free_parameters[1]};
-        const Scaling scaling = resolveScaling(sys, options);
-        const bool is_fold = problem.type == CurveType::Fold;
-        const Eigen::Index m = is_fold ? n + 2 : 2 * n + 3;
-        ip1 = m - 2;
-        ip2 = m - 1;
-        weights = Vector::Ones(m);
-        weights.head(n) = scaling.state.array().square().inverse().matrix();
-        weights[ip1] = 1.0 / std::pow(scaling.parameter[free[0]], 2);
-        weights[ip2] = 1.0 / std::pow(scaling.parameter[free[1]], 2);
-        if (is_fold) {
-            fold = std::make_unique<FoldEquations>(sys, free, problem.parameters);
-            equations = fold.get();
-        } else {
-            hopf = std::make_unique<HopfEquations>(sys, free, problem.parameters);
-            equations = hopf.get();
-        }
-        stepper = std::make_unique<ArcStepper>(*equations, weights, options);
-        lo = problem.state_min.size() ? problem.state_min : Vector::Constant(n, -INFINITY);
-        hi = problem.state_max.size() ? problem.state_max : Vector::Constant(n, INFINITY);
-        for (Eigen::Index i = 0; problem.state_min.size() == 0 && i < n; ++i) lo[i] = sys.states()[i].lower;
-        for (Eigen::Index i = 0; problem.state_max.size() == 0 && i < n; ++i) hi[i] = sys.states()[i].upper;
-        eigen = EigenvalueSolver(n);
-        F = Matrix::Zero(n, n);
-        p_work = problem.parameters;
-        curve.system_name = sys.name();
-        curve.type = problem.type;
-        curve.free_parameters = problem.free_parameters;
-        curve.parameters = problem.parameters;
-        curve.state_scale = scaling.state;
-        curve.parameter_scale = {scaling.parameter[free[0]], scaling.parameter[free[1]]};
-        curve.options = options;
-    }
+StepOutcome CurveIterator::Impl::finish(StopReason why, const std::string& detail) {
+    finished = true;
+    reason = why;
+    curve.stop_forward = why;
+    if (!detail.empty()) curve.stop_detail = detail;
+    StepOutcome out;
+    out.stop = why;
+    return out;
+}
 
-    bool cancelled() const {
-        return cancel_requested.load() || (external_cancel != nullptr && external_cancel->load());
-    }
-    const std::atomic<bool>* cancelFlag() const {
-        return external_cancel != nullptr ? external_cancel : &cancel_requested;
-    }
-    const Vector& paramsOf(const Vector& u) {
-        p_work[problem.free_parameters[0]] = u[ip1];
-        p_work[problem.free_parameters[1]] = u[ip2];
-        return p_work;
-    }
-    StepOutcome finish(StopReason why, const std::string& detail = {}) {
-        finished = true;
-        reason = why;
-        curve.stop_forward = why;
-        if (!detail.empty()) curve.stop_detail = detail;
-        StepOutcome out;
-        out.stop = why;
-        return out;
-    }
+std::size_t CurveIterator::Impl::record(CurvePoint point, int iterations) {
+    point.arclength = arclength;
+    point.newton_iterations = iterations;
+    ++computed_points;
+    curve.points.push_back(std::move(point));
+    return curve.points.size() - 1;
+}
 
-    /// Point data and test values at u; the corrector must be evaluated at u.
-    CurvePoint describePoint(const Vector& u, CurveTests& t) {
-        CurvePoint cp;
-        cp.state = u.head(n);
-        cp.parameters = {u[ip1], u[ip2]};
-        F = stepper->corrector().jacobian().topLeftCorner(n, n);
-        eigen.compute(F, false);
-        cp.eigenvalues = eigen.eigenvalues();
-        cp.stability = classifyStability(cp.eigenvalues);
-        t.valid = true;
-        t.unstable_complex = cp.stability.n_unstable_complex;
-        t.unstable_real = cp.stability.n_unstable_real;
-        if (fold) {
-            cp.fold_coefficient = fold->foldCoefficient();
-            t.cp = fold->cpTest();
-            t.bt = fold->btTest();
-        } else {
-            cp.kappa = u[2 * n];
-            t.bt = cp.kappa;
-            if (cp.kappa > 0.0) {
-                cp.frequency = std::sqrt(cp.kappa);
-                const double det = F.determinant();
-                t.zh = det / cp.kappa;
-                if (options.detect_hopf) {
-                    const HopfNormalForm nf = hopfNormalForm(*problem.system, cp.state, paramsOf(u));
-                    cp.lyapunov = nf.lyapunov;
-                    t.gh = nf.lyapunov;
-                }
-            }
+bool CurveIterator::Impl::locateBound(Vector& u_next, StopReason& why, std::string& note, bool& ok) {
+    const Vector& u_prev = stepper->u();
+    double theta = 2.0, bound = 0.0;
+    Eigen::Index which = -1;
+    auto consider = [&](Eigen::Index j, double limit) {
+        const double span = u_next[j] - u_prev[j];
+        if (span == 0.0) return;
+        const double th = (limit - u_prev[j]) / span;
+        if (th >= 0.0 && th <= 1.0 && th < theta) {
+            theta = th;
+            which = j;
+            bound = limit;
         }
-        return cp;
+    };
+    for (std::size_t i = 0; i < 2; ++i) {
+        const Eigen::Index j = ip1 + static_cast<Eigen::Index>(i);
+        if (u_next[j] >= problem.parameter_max[i]) consider(j, problem.parameter_max[i]);
+        if (u_next[j] <= problem.parameter_min[i]) consider(j, problem.parameter_min[i]);
     }
+    for (Eigen::Index i = 0; i < n; ++i) {
+        if (u_next[i] >= hi[i]) consider(i, hi[i]);
+        if (u_next[i] <= lo[i]) consider(i, lo[i]);
+    }
+    if (which < 0) return false;
+    const bool parameter = which >= ip1;
+    why = parameter ? StopReason::BoundReached : StopReason::StateBoundReached;
+    note = (parameter ? problem.system->parameters()[static_cast<std::size_t>(
+                            problem.free_parameters[static_cast<std::size_t>(which - ip1)])].name
+                      : problem.system->states()[static_cast<std::size_t>(which)].name) +
+           " bound";
+    Vector guess = u_prev + theta * (u_next - u_prev);
+    ok = stepper->pointWithFixedUnknown(which, bound, guess);
+    if (ok) u_next = guess;
+    return true;
+}
 
-    std::size_t record(CurvePoint point, int iterations) {
-        point.arclength = arclength;
-        point.newton_iterations = iterations;
-        curve.points.push_back(std::move(point));
-        return curve.points.size() - 1;
+StepOutcome CurveIterator::Impl::advance() {
+    const ArcStatus status = stepper->advance(cancelFlag());
+    if (status == ArcStatus::Cancelled) return finish(StopReason::Cancelled);
+    if (status == ArcStatus::Underflow) return finish(StopReason::StepUnderflow);
+    if (status == ArcStatus::Singular) return finish(StopReason::Singular);
+    Vector u_next = stepper->nextU();
+    const EvaluationFlags flags = problem.system->flags(u_next.head(n), paramsOf(u_next));
+    if (flags.outside_table) return finish(StopReason::OutsideValidRegion, flags.detail);
+    StopReason bound_reason = StopReason::None;
+    std::string bound_note;
+    bool bound_ok = true;
+    const bool at_bound = locateBound(u_next, bound_reason, bound_note, bound_ok);
+    if (at_bound && bound_ok && u_next == stepper->u()) {
+        // Already on the bound (a start there, heading out): the last point is the end point.
+        return finish(bound_reason, bound_note);
     }
+    if (at_bound && !bound_ok) {
+        return finish(bound_reason, "bound crossed but the end point did not converge");
+    }
+    if (at_bound) stepper->corrector().evaluateAt(u_next);
+    CurveTests next;
+    CurvePoint point = describePoint(u_next, next);
+    const double sigma_end = stepper->corrector().dot(u_next - stepper->u(), stepper->t());
+    const std::size_t before = curve.special_points.size();
+    detectEvents(next, u_next, sigma_end);
+    arclength += sigma_end;
+    const int iterations = stepper->lastIterations();
+    stepper->commit();
+    tests = next;
+    SpecialPoint ep;
+    if (at_bound) ep = specialAt(SpecialPointType::EP, u_next, point);
+    StepOutcome out;
+    out.has_point = true;
+    out.point_index = record(std::move(point), iterations);
+    if (at_bound) {
+        ep.bracket = {u_next[ip1], u_next[ip1]};
+        ep.bracket_indices = {out.point_index, out.point_index};
+        ep.point_index = out.point_index;
+        ep.bracket_arclength = {arclength, arclength};
+        ep.arclength = arclength;
+        ep.converged = true;
+        ep.note = bound_note;
+        curve.special_points.push_back(std::move(ep));
+        finish(bound_reason);
+        out.stop = reason;
+    } else if (computed_points >= options.max_steps) {
+        finish(StopReason::MaxSteps);
+        out.stop = reason;
+    }
+    out.new_special_points = curve.special_points.size() - before;
+    return out;
+}
 
-    StepOutcome start() {
-        started = true;
-        Vector u;
-        if (fold) {
-            fold->initialize(problem.start_state, problem.parameters);
-            u.resize(n + 2);
-            u << problem.start_state, problem.parameters[problem.free_parameters[0]],
-                problem.parameters[problem.free_parameters[1]];
-        } else {
-            u = hopf->initialize(problem.start_state, problem.parameters);
-            if (u.size() == 0) return finish(StopReason::NotConverging, "no complex pair at start");
-        }
-        if (!stepper->pointWithFixedUnknown(ip2, u[ip2], u)) {
-            return finish(StopReason::NotConverging, "start did not converge onto the curve");
-        }
-        Eigen::JacobiSVD<Matrix> svd(stepper->corrector().jacobian(), Eigen::ComputeFullV);
-        Vector guess = svd.matrixV().col(u.size() - 1);
-        Eigen::Index lead = ip1;
-        if (std::abs(guess[ip1]) < 1e-8) lead = ip2;
-        if (guess[lead] * static_cast<double>(static_cast<int>(direction)) < 0.0) guess = -guess;
-        Vector t(u.size());
-        double det = 0.0;
-        if (!stepper->corrector().tangent(guess, t, det)) return finish(StopReason::Singular);
-        equations->accept(u);
-        stepper->corrector().evaluateAt(u);
-        CurvePoint point = describePoint(u, tests);
-        stepper->reset(u, t, options.ds);
-        StepOutcome out;
-        out.has_point = true;
-        out.point_index = record(std::move(point), 0);
-        return out;
+StepOutcome CurveIterator::Impl::start() {
+    started = true;
+    Vector u;
+    if (fold) {
+        fold->initialize(problem.start_state, problem.parameters);
+        u.resize(n + 2);
+        u << problem.start_state, problem.parameters[problem.free_parameters[0]],
+            problem.parameters[problem.free_parameters[1]];
+    } else {
+        u = hopf->initialize(problem.start_state, problem.parameters);
+        if (u.size() == 0) return finish(StopReason::NotConverging, "no complex pair at start");
     }
+    if (!stepper->pointWithFixedUnknown(ip2, u[ip2], u)) {
+        return finish(StopReason::NotConverging, "start did not converge onto the curve");
+    }
+    Eigen::JacobiSVD<Matrix> svd(stepper->corrector().jacobian(), Eigen::ComputeFullV);
+    Vector guess = svd.matrixV().col(u.size() - 1);
+    Eigen::Index lead = ip1;
+    if (std::abs(guess[ip1]) < 1e-8) lead = ip2;
+    if (guess[lead] * static_cast<double>(static_cast<int>(direction)) < 0.0) guess = -guess;
+    Vector t(u.size());
+    double det = 0.0;
+    if (!stepper->corrector().tangent(guess, t, det)) return finish(StopReason::Singular);
+    equations->accept(u);
+    stepper->corrector().evaluateAt(u);
+    CurvePoint point = describePoint(u, tests);
+    tests.at_start = true;
+    stepper->reset(u, t, options.ds);
+    StepOutcome out;
+    out.has_point = true;
+    out.point_index = record(std::move(point), 0);
+    return out;
+}
 
-    void addEvent(SpecialPointType type, double psi_a, double psi_b, const Vector& u_next,
-                  double sigma_end, const std::function<double(const Vector&)>& test) {
-        const Vector u_prev = stepper->u();
-        LocatedZero z;
-        if (options.detection == DetectionLevel::Locate) {
-            z = locateOnArc(*stepper, sigma_end, psi_a, psi_b, test, ip1, options.locate_tolerance,
-                            options.locate_max_iterations, cancelFlag());
-        } else {
-            z.u = std::abs(psi_a) <= std::abs(psi_b) ? u_prev : u_next;
-            z.test_value = std::abs(psi_a) <= std::abs(psi_b) ? psi_a : psi_b;
-        }
-        stepper->corrector().evaluateAt(z.u);
-        CurveTests scratch;
-        const CurvePoint cp = describePoint(z.u, scratch);
-        SpecialPoint sp;
-        sp.type = type;
-        sp.state = cp.state;
-        sp.parameters = paramsOf(z.u);
-        sp.eigenvalues = cp.eigenvalues;
-        sp.stability = cp.stability;
-        sp.bracket = {u_prev[ip1], u_next[ip1]};
-        sp.bracket_indices = {curve.points.size() - 1, curve.points.size()};
-        sp.bracket_arclength = {arclength, arclength + sigma_end};
-        sp.arclength = arclength + std::clamp(z.sigma, 0.0, sigma_end);
-        sp.converged = options.detection == DetectionLevel::Locate && z.converged;
-        sp.test_value = z.test_value;
-        sp.second_parameter = problem.free_parameters[1];
-        sp.frequency = cp.frequency;
-        sp.lyapunov = cp.lyapunov;
-        sp.fold_coefficient = cp.fold_coefficient;
-        curve.special_points.push_back(std::move(sp));
-    }
-
-    void detectEvents(const CurveTests& next, const Vector& u_next, double sigma_end) {
-        if (!tests.valid) return;
-        const bool use = options.detection == DetectionLevel::Detect ||
-                         options.detection == DetectionLevel::Locate;
-        if (!use) return;
-        auto withTests = [&](auto pick) {
-            return [this, pick](const Vector& u) {
-                CurveTests t;
-                describePoint(u, t);
-                return pick(t);
-            };
-        };
-        if (fold) {
-            if (options.detect_fold && signChange(tests.cp, next.cp)) {
-                addEvent(SpecialPointType::CP, tests.cp, next.cp, u_next, sigma_end,
-                         withTests([](const CurveTests& t) { return t.cp; }));
-            }
-            if (options.detect_hopf && signChange(tests.bt, next.bt)) {
-                addEvent(SpecialPointType::BT, tests.bt, next.bt, u_next, sigma_end,
-                         withTests([](const CurveTests& t) { return t.bt; }));
-            }
-            if (options.detect_hopf && pairMayHaveCrossed(tests, next)) {
-                const int before = tests.unstable_complex;
-                auto zh = [this, before](const Vector&) {
-                    F = stepper->corrector().jacobian().topLeftCorner(n, n);
-                    return hopfCrossingTest(eigen, F, before);
-                };
-                stepper->corrector().evaluateAt(stepper->u());
-                const double a = zh(stepper->u());
-                stepper->corrector().evaluateAt(u_next);
-                const double b = zh(u_next);
-                if (signChange(a, b)) addEvent(SpecialPointType::ZH, a, b, u_next, sigma_end, zh);
-            }
-        } else {
-            if (signChange(tests.bt, next.bt)) {
-                addEvent(SpecialPointType::BT, tests.bt, next.bt, u_next, sigma_end,
-                         [this](const Vector& u) { return u[2 * n]; });
-            }
-            if (options.detect_hopf && signChange(tests.gh, next.gh)) {
-                addEvent(SpecialPointType::GH, tests.gh, next.gh, u_next, sigma_end,
-                         withTests([](const CurveTests& t) { return t.gh; }));
-            }
-            if (options.detect_fold && signChange(tests.zh, next.zh)) {
-                addEvent(SpecialPointType::ZH, tests.zh, next.zh, u_next, sigma_end,
-                         withTests([](const CurveTests& t) { return t.zh; }));
-            }
-        }
-    }
-
-    StepOutcome advance() {
-        const ArcStatus status = stepper->advance(cancelFlag());
-        if (status == ArcStatus::Cancelled) return finish(StopReason::Cancelled);
-        if (status == ArcStatus::Underflow) return finish(StopReason::StepUnderflow);
-        if (status == ArcStatus::Singular) return finish(StopReason::Singular);
-        const Vector u_next = stepper->nextU();
-        const Vector x = u_next.head(n);
-        const EvaluationFlags flags = problem.system->flags(x, paramsOf(u_next));
-        if (flags.outside_table) return finish(StopReason::OutsideValidRegion, flags.detail);
-        StopReason bound = StopReason::None;
-        for (int i = 0; i < 2; ++i) {
-            const double v = u_next[ip1 + i];
-            if (v < problem.parameter_min[static_cast<size_t>(i)] ||
-                v > problem.parameter_max[static_cast<size_t>(i)]) {
-                bound = StopReason::BoundReached;
-            }
-        }
-        for (Eigen::Index i = 0; i < n; ++i) {
-            if (x[i] < lo[i] || x[i] > hi[i]) bound = StopReason::StateBoundReached;
-        }
-        // Curves stop at the last point inside the bounds (not located on the bound).
-        if (bound != StopReason::None) return finish(bound);
-        CurveTests next;
-        CurvePoint point = describePoint(u_next, next);
-        const double sigma_end = stepper->corrector().dot(u_next - stepper->u(), stepper->t());
-        const std::size_t before = curve.special_points.size();
-        detectEvents(next, u_next, sigma_end);
-        arclength += sigma_end;
-        const int iterations = stepper->lastIterations();
-        stepper->commit();
-        tests = next;
-        StepOutcome out;
-        out.has_point = true;
-        out.point_index = record(std::move(point), iterations);
-        out.new_special_points = curve.special_points.size() - before;
-        if (static_cast<int>(curve.points.size()) >= options.max_steps) {
-            finish(StopReason::MaxSteps);
-            out.stop = reason;
-        }
-        return out;
-    }
-};
 
 CurveIterator::CurveIterator(CurveProblem problem, ContinuationOptions options, Direction direction)
     : impl_(std::make_unique<Impl>(std::move(problem), std::move(options))) {

@@ -13,6 +13,7 @@ namespace spinscape::core::continuation::detail {
 /// tangents change sign so that the whole run is oriented forward.
 inline void remapBackward(SpecialPoint& sp, std::size_t nb) {
     sp.bracket_indices = {nb - 1 - sp.bracket_indices[1], nb - 1 - sp.bracket_indices[0]};
+    sp.point_index = nb - 1 - sp.point_index;
     std::swap(sp.bracket[0], sp.bracket[1]);
     sp.bracket_arclength = {-sp.bracket_arclength[1], -sp.bracket_arclength[0]};
     sp.arclength = -sp.arclength;
@@ -44,7 +45,15 @@ Run joinDirections(const Run& backward, const Run& forward) {
     const std::size_t offset = nb > 0 ? nb - skip : 0;
     for (std::size_t i = skip; i < forward.points.size(); ++i) joined.points.push_back(forward.points[i]);
     for (SpecialPoint sp : forward.special_points) {
+        // A start on a special point is reported by both runs: keep the backward run's.
+        const bool at_start = sp.point_index == 0 && skip == 1;
+        const bool known = std::any_of(backward.special_points.begin(), backward.special_points.end(),
+                                       [&](const SpecialPoint& b) {
+                                           return b.type == sp.type && b.point_index == 0;
+                                       });
+        if (at_start && known) continue;
         sp.bracket_indices = {sp.bracket_indices[0] + offset, sp.bracket_indices[1] + offset};
+        sp.point_index += offset;
         joined.special_points.push_back(std::move(sp));
     }
     std::stable_sort(joined.special_points.begin(), joined.special_points.end(),

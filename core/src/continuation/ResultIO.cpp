@@ -50,7 +50,9 @@ json eigenJson(const Eigen::VectorXcd& mu) {
 json stabilityJson(const Stability& s) {
     return {{"label", s.label},
             {"n_unstable_real", s.n_unstable_real},
-            {"n_unstable_complex", s.n_unstable_complex}};
+            {"n_unstable_complex", s.n_unstable_complex},
+            {"n_critical_real", s.n_critical_real},
+            {"n_critical_complex", s.n_critical_complex}};
 }
 
 void csvHeader(std::ostringstream& out, const DynamicalSystem& system) {
@@ -95,6 +97,19 @@ Vector vectorField(const json& j, const char* key, const std::string& where) {
     return v;
 }
 
+/// The `special` cell of every point: the labels of the special points that are that point,
+/// joined by '+' (e.g. "BP+EP" where a bound falls on a branch point).
+std::vector<std::string> specialLabels(const std::vector<SpecialPoint>& specials, std::size_t points) {
+    std::vector<std::string> labels(points);
+    for (const SpecialPoint& sp : specials) {
+        if (sp.point_index >= points) continue;
+        std::string& cell = labels[sp.point_index];
+        if (!cell.empty()) cell += '+';
+        cell += label(sp.type);
+    }
+    return labels;
+}
+
 }  // namespace
 
 std::string branchesCsv(const DynamicalSystem& system, const std::vector<Branch>& branches) {
@@ -104,27 +119,15 @@ std::string branchesCsv(const DynamicalSystem& system, const std::vector<Branch>
     out << ",stability,n_unstable_real,n_unstable_complex,special\n";
     for (size_t b = 0; b < branches.size(); ++b) {
         const Branch& br = branches[b];
-        // Special points are rows of their own, placed by arclength between the points.
-        size_t next_special = 0;
-        auto emitSpecials = [&](double up_to) {
-            while (next_special < br.special_points.size() &&
-                   br.special_points[next_special].arclength <= up_to) {
-                const SpecialPoint& sp = br.special_points[next_special++];
-                out << b << ',' << sp.bracket_indices[0] << ',' << fmt(sp.arclength);
-                csvValues(out, system, sp.parameters, sp.state);
-                out << ',' << sp.stability.label << ',' << sp.stability.n_unstable_real << ','
-                    << sp.stability.n_unstable_complex << ',' << label(sp.type) << '\n';
-            }
-        };
+        // One row per point; located special points are points of the branch already.
+        const std::vector<std::string> specials = specialLabels(br.special_points, br.points.size());
         for (size_t i = 0; i < br.points.size(); ++i) {
             const BranchPoint& p = br.points[i];
-            emitSpecials(p.arclength - 1e-300);
             out << b << ',' << i << ',' << fmt(p.arclength);
             csvValues(out, system, br.parametersAt(i), p.state);
             out << ',' << p.stability.label << ',' << p.stability.n_unstable_real << ','
-                << p.stability.n_unstable_complex << ",\n";
+                << p.stability.n_unstable_complex << ',' << specials[i] << '\n';
         }
-        emitSpecials(std::numeric_limits<double>::infinity());
     }
     return out.str();
 }
@@ -134,14 +137,16 @@ std::string curveCsv(const DynamicalSystem& system, const Curve& curve) {
     out << "index,arclength";
     csvHeader(out, system);
     out << ",frequency[rad/s],kappa,lyapunov,fold_coefficient,stability,n_unstable_real,"
-           "n_unstable_complex\n";
+           "n_unstable_complex,special\n";
+    const std::vector<std::string> specials = specialLabels(curve.special_points, curve.points.size());
     for (size_t i = 0; i < curve.points.size(); ++i) {
         const CurvePoint& p = curve.points[i];
         out << i << ',' << fmt(p.arclength);
         csvValues(out, system, curve.parametersAt(i), p.state);
         out << ',' << fmt(p.frequency) << ',' << fmt(p.kappa) << ',' << fmt(p.lyapunov) << ','
             << fmt(p.fold_coefficient) << ',' << p.stability.label << ','
-            << p.stability.n_unstable_real << ',' << p.stability.n_unstable_complex << '\n';
+            << p.stability.n_unstable_real << ',' << p.stability.n_unstable_complex << ','
+            << specials[i] << '\n';
     }
     return out.str();
 }
@@ -189,6 +194,7 @@ json toJson(const DynamicalSystem& system, const SpecialPoint& sp) {
             {"stability", stabilityJson(sp.stability)},
             {"bracket", {number(sp.bracket[0]), number(sp.bracket[1])}},
             {"bracket_indices", {sp.bracket_indices[0], sp.bracket_indices[1]}},
+            {"point_index", sp.point_index},
             {"bracket_arclength", {number(sp.bracket_arclength[0]), number(sp.bracket_arclength[1])}},
             {"arclength", number(sp.arclength)},
             {"converged", sp.converged},
@@ -346,12 +352,15 @@ SpecialPoint specialPointFromJson(const json& j, const std::string& where) {
     sp.tangent = vectorField(j, "tangent", where);
     sp.branch_direction = vectorField(j, "branch_direction", where);
     sp.second_parameter = field<Eigen::Index>(j, "second_parameter", where, -1);
+    sp.point_index = field<std::size_t>(j, "point_index", where, 0);
     sp.note = field<std::string>(j, "note", where, "");
     if (j.contains("stability") && j.at("stability").is_object()) {
         const json& s = j.at("stability");
         sp.stability.label = field<std::string>(s, "label", where + ": /stability", "");
         sp.stability.n_unstable_real = field(s, "n_unstable_real", where + ": /stability", 0);
         sp.stability.n_unstable_complex = field(s, "n_unstable_complex", where + ": /stability", 0);
+        sp.stability.n_critical_real = field(s, "n_critical_real", where + ": /stability", 0);
+        sp.stability.n_critical_complex = field(s, "n_critical_complex", where + ": /stability", 0);
     }
     return sp;
 }

@@ -8,25 +8,35 @@ namespace spinscape::core::continuation {
 
 Stability classifyStability(const Eigen::VectorXcd& eigenvalues) {
     Stability s;
-    int real_unstable = 0;
     int complex_unstable_members = 0;  // both members of a pair are counted here
+    int complex_critical_members = 0;
     for (Eigen::Index i = 0; i < eigenvalues.size(); ++i) {
         const std::complex<double> mu = eigenvalues[i];
-        if (!(mu.real() > 0.0)) continue;
-        const bool is_real = std::abs(mu.imag()) <= kRealEigenvalueTolerance * (1.0 + std::abs(mu));
-        if (is_real) {
-            ++real_unstable;
-        } else {
-            ++complex_unstable_members;
+        const double size = 1.0 + std::abs(mu);
+        const bool is_real = std::abs(mu.imag()) <= kRealEigenvalueTolerance * size;
+        if (std::abs(mu.real()) <= kCriticalEigenvalueTolerance * size) {
+            if (is_real) {
+                ++s.n_critical_real;
+            } else {
+                ++complex_critical_members;
+            }
+        } else if (mu.real() > 0.0) {
+            if (is_real) {
+                ++s.n_unstable_real;
+            } else {
+                ++complex_unstable_members;
+            }
         }
     }
-    s.n_unstable_real = real_unstable;
     s.n_unstable_complex = (complex_unstable_members + 1) / 2;
-    // BACTM ch. VI-B: U per real unstable root, L per unstable complex pair, U's first.
+    s.n_critical_complex = (complex_critical_members + 1) / 2;
+    // BACTM ch. VI-B: U per real unstable root, L per unstable complex pair, U's first; then C
+    // per eigenvalue or pair on the axis (not in the seed: its S means "all stable").
     // (Built character by character: GCC 12's -Wrestrict misfires on string::append(n, c).)
     s.label.clear();
     for (int i = 0; i < s.n_unstable_real; ++i) s.label.push_back('U');
     for (int i = 0; i < s.n_unstable_complex; ++i) s.label.push_back('L');
+    for (int i = 0; i < s.n_critical_real + s.n_critical_complex; ++i) s.label.push_back('C');
     if (s.label.empty()) s.label.push_back('S');
     return s;
 }

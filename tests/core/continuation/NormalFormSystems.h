@@ -220,6 +220,26 @@ inline std::shared_ptr<LambdaSystem> bautinSystem() {
         });
 }
 
+/// Zero-Hopf x' = b1 - x^2, (u + i v)' = (b2 + x + i)(u + i v): fold curve b1 = 0 (x = 0)
+/// with eigenvalues 0 and b2 +- i, so a zero-Hopf point at b1 = b2 = 0.
+inline std::shared_ptr<LambdaSystem> zeroHopfSystem() {
+    return std::make_shared<LambdaSystem>(
+        "zero-hopf", std::vector<std::string>{"x", "u", "v"}, std::vector<std::string>{"b1", "b2"},
+        [](const Vector& x, const Vector& p, VectorRef f) {
+            const double m = p[1] + x[0];
+            f[0] = p[0] - x[0] * x[0];
+            f[1] = m * x[1] - x[2];
+            f[2] = x[1] + m * x[2];
+        },
+        [](const Vector& x, const Vector& p, MatrixRef J) {
+            const double m = p[1] + x[0];
+            J << -2.0 * x[0], 0.0, 0.0, x[1], m, -1.0, x[2], 1.0, m;
+        },
+        [](const Vector& x, const Vector&, Eigen::Index k, VectorRef d) {
+            d << (k == 0 ? 1.0 : 0.0), (k == 1 ? x[1] : 0.0), (k == 1 ? x[2] : 0.0);
+        });
+}
+
 inline Vector vec(std::initializer_list<double> values) {
     Vector v(static_cast<Eigen::Index>(values.size()));
     Eigen::Index i = 0;

@@ -95,8 +95,11 @@ TEST(OneParameter, FoldLocatedExactlyAndStabilityChanges) {
     EXPECT_NEAR(lp.state[0], 0.0, 1e-6);
     EXPECT_NEAR(lp.fold_coefficient, -1.0, 1e-6);  // x' = mu - x^2: a = -1
     // Both sides of the fold: stable (x > 0) before, one real unstable root after.
+    // The located fold is inserted as a point of its own between its two bracket points.
     const std::size_t before = lp.bracket_indices[0], after = lp.bracket_indices[1];
-    EXPECT_EQ(after, before + 1);
+    EXPECT_EQ(lp.point_index, before + 1);
+    EXPECT_EQ(after, before + 2);
+    EXPECT_EQ(b.points[lp.point_index].stability.label, "C");
     EXPECT_EQ(b.points[before].stability.label, "S");
     EXPECT_EQ(b.points[after].stability.label, "U");
     EXPECT_GT(b.points[before].state[0], 0.0);

@@ -25,7 +25,7 @@ std::shared_ptr<testing::LambdaSystem> degreeFold() {
     return sys;
 }
 
-TEST(ResultIO, CsvHasDisplayUnitsAndOneRowPerPointPlusSpecialRows) {
+TEST(ResultIO, CsvHasDisplayUnitsAndOneRowPerPoint) {
     auto sys = degreeFold();
     ContinuationProblem problem = makeProblem(sys, "delta_e", vec({0.25}), vec({0.5}), -0.2, 0.5);
     const Branch b = continueBranch(problem, ContinuationOptions{}, Direction::Backward);
@@ -36,21 +36,30 @@ TEST(ResultIO, CsvHasDisplayUnitsAndOneRowPerPointPlusSpecialRows) {
     EXPECT_EQ(header,
               "branch,index,arclength,delta_e[deg],alpha[deg],stability,n_unstable_real,"
               "n_unstable_complex,special");
-    std::size_t rows = 0, lp_rows = 0;
-    std::string line;
+    std::size_t rows = 0, lp_rows = 0, ep_rows = 0;
+    std::string line, last;
     while (std::getline(in, line)) {
-        ++rows;
+        last = line;
+        std::istringstream fields(line);
+        std::string cell;
+        std::getline(fields, cell, ',');
+        std::getline(fields, cell, ',');
+        EXPECT_EQ(std::stoul(cell), rows) << "indices unique and in order";
         if (line.size() >= 3 && line.substr(line.size() - 3) == ",LP") {
             ++lp_rows;
-            // The fold at delta_e = 0, alpha = 0 (display values).
-            std::istringstream fields(line);
-            std::string cell;
-            for (int i = 0; i < 4; ++i) std::getline(fields, cell, ',');
+            // The fold at delta_e = 0, alpha = 0 (display values), on the axis: C, not S.
+            for (int i = 0; i < 2; ++i) std::getline(fields, cell, ',');
             EXPECT_NEAR(std::stod(cell), 0.0, 1e-6);
+            EXPECT_NE(line.find(",C,0,0,LP"), std::string::npos) << line;
         }
+        if (line.size() >= 3 && line.substr(line.size() - 3) == ",EP") ++ep_rows;
+        ++rows;
     }
-    EXPECT_EQ(rows, b.points.size() + b.special_points.size());
+    EXPECT_EQ(rows, b.points.size());
     EXPECT_EQ(lp_rows, 1u);
+    EXPECT_EQ(ep_rows, 1u);  // the end on the bound is the last point, written once
+    ASSERT_GE(last.size(), 3u);
+    EXPECT_EQ(last.substr(last.size() - 3), ",EP");
     // A point row in display units: the start alpha = 0.5 rad.
     EXPECT_NE(csv.find(",28.6478897565412,"), std::string::npos);
 }

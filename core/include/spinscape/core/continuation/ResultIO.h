@@ -15,12 +15,15 @@
 
 namespace spinscape::core::continuation {
 
-/// CSV text of one or more branches. Columns: `branch` (index), `point`, every parameter,
-/// every state (display units), `stability`, `n_unstable_real`, `n_unstable_complex`,
-/// `special` (label of a special point located at that row's position, else empty).
+/// CSV text of one or more branches, one row per point. Columns: `branch` (index), `index`
+/// (the point's index in the branch, as in the JSON's points and point_index), `arclength`,
+/// every parameter, every state (display units), `stability`, `n_unstable_real`,
+/// `n_unstable_complex`, `special` (labels of the special points that are this point, joined
+/// by '+', else empty; located points are inserted into the branch as points of their own).
 std::string branchesCsv(const DynamicalSystem& system, const std::vector<Branch>& branches);
-/// CSV of a curve: `point`, every parameter, every state, `frequency[rad/s]`, `kappa`,
-/// `lyapunov`, `fold_coefficient`, `stability`, `n_unstable_real`, `n_unstable_complex`.
+/// CSV of a curve: `index`, `arclength`, every parameter, every state, `frequency[rad/s]`,
+/// `kappa`, `lyapunov`, `fold_coefficient`, `stability`, `n_unstable_real`,
+/// `n_unstable_complex`, `special` (as for branches).
 std::string curveCsv(const DynamicalSystem& system, const Curve& curve);
 void writeBranchesCsv(const std::filesystem::path& path, const DynamicalSystem& system,
                       const std::vector<Branch>& branches);

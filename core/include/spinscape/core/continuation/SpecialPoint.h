@@ -39,6 +39,10 @@ struct SpecialPoint {
     std::array<double, 2> bracket{std::numeric_limits<double>::quiet_NaN(),
                                   std::numeric_limits<double>::quiet_NaN()};
     std::array<std::size_t, 2> bracket_indices{0, 0};  ///< the two point indices
+    /// Index of the point of the branch or curve that is this special point: a point the
+    /// continuation landed on (start, bound, exact zero of a test), or a located point
+    /// inserted between its bracket's two points (so point indices stay unique and ordered).
+    std::size_t point_index = 0;
     /// Signed scaled arclength of the two bracketing points and of the located point; the
     /// located arclength always lies inside this bracket. (At an LP the parameter itself is an
     /// extremum and lies beyond both bracket parameters, on the same side.)

@@ -1,7 +1,9 @@
 #pragma once
 // Local stability of an equilibrium from the eigenvalues of F = df/dx, with the seed's labels
 // (BACTM ch. VI-B: S = all stable, U = one real unstable eigenvalue, L = one unstable complex
-// pair; combinations list every U before every L, e.g. "UUL").
+// pair; combinations list every U before every L, e.g. "UUL"). An eigenvalue or pair on the
+// imaginary axis (a point exactly at a fold, BP or Hopf point) is neither: it is labelled C
+// (critical) after the U's and L's, so such a point never claims S.
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
@@ -12,16 +14,23 @@
 namespace spinscape::core::continuation {
 
 struct Stability {
-    std::string label = "S";    ///< "S", "U", "L", "UUL", ...; "" when not computed
-    int n_unstable_real = 0;     ///< real eigenvalues with Re > 0
+    std::string label = "S";    ///< "S", "U", "L", "UUL", "C", "UC", ...; "" when not computed
+    int n_unstable_real = 0;     ///< real eigenvalues with Re > 0 (not critical)
     int n_unstable_complex = 0;  ///< complex pairs with Re > 0 (each pair counted once)
+    int n_critical_real = 0;     ///< real eigenvalues on the axis (|lambda| <= critical tol)
+    int n_critical_complex = 0;  ///< complex pairs on the axis (each pair counted once)
 };
 
 /// Relative size below which an imaginary part counts as zero (eigenvalue is real).
 inline constexpr double kRealEigenvalueTolerance = 1e-10;
 
+/// Relative size below which a real part counts as zero (eigenvalue on the imaginary axis):
+/// an exact zero, or rounding at a point landed on or located at a bifurcation.
+inline constexpr double kCriticalEigenvalueTolerance = 1e-12;
+
 /// Classifies eigenvalues (any order; complex ones in conjugate pairs). An eigenvalue is
-/// unstable when Re > 0 exactly; real when |Im| <= kRealEigenvalueTolerance * (1 + |lambda|).
+/// critical when |Re| <= kCriticalEigenvalueTolerance * (1 + |lambda|), else unstable when
+/// Re > 0; real when |Im| <= kRealEigenvalueTolerance * (1 + |lambda|).
 Stability classifyStability(const Eigen::VectorXcd& eigenvalues);
 
 /// Eigenvalues (optionally eigenvectors) of a real n x n matrix with storage allocated once,

@@ -190,9 +190,11 @@ BranchDiscoveryResult discoverBranches(const ContinuationProblem& problem,
     if (samples.empty() && d.multistart) {
         if (!std::isfinite(problem.parameter_min) || !std::isfinite(problem.parameter_max))
             throw InputError("branch discovery: give sample_parameters or finite parameter bounds");
-        for (int k = 0; k < 5; ++k)
-            samples.push_back(problem.parameter_min +
-                              (problem.parameter_max - problem.parameter_min) * (k + 0.5) / 5.0);
+        if (d.sample_count < 2) throw InputError("branch discovery: sample_count must be at least 2");
+        const double span = problem.parameter_max - problem.parameter_min;
+        for (int k = 0; k < d.sample_count; ++k)
+            samples.push_back(k + 1 == d.sample_count ? problem.parameter_max
+                                                      : problem.parameter_min + span * k / (d.sample_count - 1));
     }
     for (double lambda : samples) {
         Vector p = problem.parameters;

@@ -30,9 +30,12 @@ struct BranchDiscoveryOptions {
     /// Multi-start/deflation at the sample parameters (off: only the given starts).
     bool multistart = true;
     DiscoveryOptions discovery;
-    /// Free-parameter values (internal units) at which to search; empty: 5 values evenly
-    /// spread over [parameter_min, parameter_max] of the problem.
+    /// Free-parameter values (internal units) at which to search; empty: sample_count values
+    /// evenly spaced over [parameter_min, parameter_max] of the problem, both ends included
+    /// (branches that exist only near an end of the range, like ALFLEX's rolling branches
+    /// beyond delta_a = 17 deg at Delta delta_e = -6 deg, are found there).
     std::vector<double> sample_parameters;
+    int sample_count = 9;  ///< >= 2 when sample_parameters is empty
     /// Gate, scaled distance (same scale as discovery): an equilibrium this close to a branch's
     /// polyline at its parameter is checked by Newton from the interpolated point; it lies on
     /// the branch if that converges to it (within merge_tolerance, at least 1e-6).

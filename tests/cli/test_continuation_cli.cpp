@@ -74,7 +74,7 @@ TEST(ContinuationCli, FoldLimitPointInCsvAndJson) {
     EXPECT_EQ(countLines(r.out), 1) << r.out;
     EXPECT_NE(r.out.find("LP mu="), std::string::npos) << r.out;
     const Csv c = readCsv(csv);
-    ASSERT_GT(c.rows.size(), 20u);
+    ASSERT_GT(c.rows.size(), 15u);  // one row per point (special points no longer repeat rows)
     const auto imu = c.column("mu[1]"), ix = c.column("x[1]"), ist = c.column("stability");
     c.column("n_unstable_real");
     c.column("n_unstable_complex");
@@ -97,6 +97,50 @@ TEST(ContinuationCli, FoldLimitPointInCsvAndJson) {
     EXPECT_TRUE(lp);
     EXPECT_EQ(j.at("run").at("model"), "fold");
     EXPECT_TRUE(j.contains("branches"));
+}
+
+// Issue 9 items 5 and 9: the steps land exactly on mu = 0; the HB is reported there, the
+// point is not labelled S, and the CSV has one row per point with unique, ordered indices.
+TEST(ContinuationCli, HopfLandedOnExactlyIsReportedAndEachPointIsOneRow) {
+    const auto csv = scratch("hopf.csv"), json = scratch("hopf.json");
+    const auto r = runProcess(cmd({"continue", "--model", "hopf", "--free", "mu=-1:1", "--output", csv.string(),
+                                   "--special", json.string()}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("HB mu=0"), std::string::npos) << r.out;
+    const Csv c = readCsv(csv);
+    const auto j = readJson(json);
+    const auto& points = j.at("branches").at(0).at("points");
+    ASSERT_EQ(c.rows.size(), points.size());
+    const auto iidx = c.column("index"), isp = c.column("special"), ist = c.column("stability"),
+               imu = c.column("mu[1]");
+    int hb_rows = 0;
+    for (std::size_t i = 0; i < c.rows.size(); ++i) {
+        EXPECT_EQ(c.rows[i][iidx], std::to_string(i));
+        if (c.rows[i][isp] == "HB") {
+            ++hb_rows;
+            EXPECT_NEAR(std::stod(c.rows[i][imu]), 0.0, 1e-12);
+            EXPECT_EQ(c.rows[i][ist], "C");
+        }
+    }
+    EXPECT_EQ(hb_rows, 1);
+    EXPECT_EQ(c.rows.back()[isp], "EP");
+    for (const auto& sp : j.at("special_points")) {
+        const std::size_t k = sp.at("point_index").get<std::size_t>();
+        ASSERT_LT(k, c.rows.size());
+        EXPECT_EQ(c.rows[k][isp], sp.at("type").get<std::string>());
+    }
+}
+
+TEST(ContinuationCli, StartOnThePitchforkReportsTheBranchPoint) {
+    const auto csv = scratch("pitchfork.csv");
+    const auto r = runProcess(cmd({"continue", "--model", "pitchfork", "--free", "mu=-1:1", "--set", "mu=0",
+                                   "--both", "--output", csv.string()}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("BP mu=0"), std::string::npos) << r.out;
+    const auto r2 = runProcess(cmd({"continue", "--model", "pitchfork", "--free", "mu=-1:1", "--set", "mu=-0.5",
+                                    "--output", csv.string()}));
+    ASSERT_EQ(r2.exit_code, 0) << r2.err;
+    EXPECT_NE(r2.out.find("BP mu="), std::string::npos) << r2.out;
 }
 
 TEST(ContinuationCli, CurveFromSavedFoldFollowsTheCuspDiscriminant) {

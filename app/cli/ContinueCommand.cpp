@@ -33,13 +33,14 @@ const char* const kHelp =
     "  --both                 continue in both directions from the start (else increasing)\n"
     "  --switch               switch branches at every BP found; include those branches\n"
     "  --discover             also search for disconnected branches: multi-start Newton and\n"
-    "                         deflation at 5 values of the free parameter; mirror images\n"
+    "                         deflation at 9 values over the free range, ends included;\n"
+    "                         mirror images\n"
     "  --starts N             random starts per search value (default 64)\n"
     "  --output FILE.csv      one row per point: parameters, states (name[unit]), stability\n"
     "  --special FILE.json    branches, special points, options and this run (reproducible)\n"
     "  --show STATE           state shown in the summary (default: the first state)\n"
     "Exit status: 0 with points, 1 when no point converged (e.g. stop not-converging: the\n"
-    "reason on stderr; the files are still written), 2 for bad input.\n";
+    "reason on stderr; the files are still written), 2 for bad input.\n"
     "Start:\n";
 
 const char* const kExample =

@@ -114,7 +114,7 @@ TEST(ScenarioFile, MissingOrMalformedFileIsAnInputError) {
         readScenarioFile(bad);
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("JSON syntax error"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("bad-scenario.json:1:17: malformed JSON"), std::string::npos) << e.what();
     }
 }
 

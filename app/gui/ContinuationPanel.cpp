@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "cli/ContinuationCli.h"
+#include "cli/StartOptions.h"
 #include "cli/ModelOptions.h"
 #include "gui/StudyController.h"
 #include "spinscape/core/Error.h"
@@ -301,8 +302,11 @@ study::Computation ContinuationPanel::computation() const {
         loaded.system = system_;
         loaded.state = state_;
         loaded.parameters = p;
+        loaded.assigned = {};
         std::string note;
-        x0 = startState(loaded, p, start_->currentIndex() == 2 ? "trim" : "trivial", note);
+        const std::string kind = start_->currentIndex() == 2 ? "trim" : "trivial";
+        const Arguments no_options({}, trimConditionSpecs(), "continuation panel");
+        x0 = equilibriumStart(loaded, startPoint(loaded, no_options, kind).state, p, kind, note);
     }
     c.continuation.problem = cont::makeProblem(system_, free, p, x0, lo, hi);
     c.continuation.both_directions = both_->isChecked();

@@ -140,7 +140,8 @@ LoadedSystem systemFor(const Arguments& args, const nlohmann::json* j) {
         throw InputError("--model is required (the --from file records no /run/model)");
     if (auto f = args.value("formulation"))
         a.insert(a.end(), {"--formulation", *f});
-    else if (!args.has("model") && j && (*j)["run"].contains("formulation"))
+    else if (!args.has("model") && j && (*j)["run"].contains("formulation") &&
+             !(*j)["run"]["formulation"].get<std::string>().empty())  // "" is the default
         a.insert(a.end(), {"--formulation", (*j)["run"]["formulation"].get<std::string>()});
     const std::vector<std::string> sets =
         args.has("set") ? args.values("set")

@@ -10,7 +10,7 @@ cd "${1:-out/f111a-chain}"
 # 1. Level flight at 20,000 ft and 500 ft/s: solves alpha, theta, delta_e and thrust.
 "$spinscape" trim --model f111a --condition level --set h=20000 --set V=500 --output trim.json
 # 2. The elevator branch from that trim: its thrust and delta_e come along.
-"$spinscape" continue --model f111a --free delta_e=-60:60 --start trim.json --both --show alpha \
+"$spinscape" continue --model f111a --free delta_e=-25:10 --start trim.json --both --show alpha \
   --special branch.json --output branch.csv
 # 3. The Hopf curve in (delta_e, delta_a) from the Hopf point where the trim's branch loses
 #    stability (the HB nearest delta_e = -13.4 deg; HB1 would be the first one listed).

@@ -69,7 +69,7 @@ TEST(ImportCli, TrimContinueAndSimulateBothFormats) {
         const fs::path branch = fs::temp_directory_path() / "spinscape_import_cli_branch.csv";
         fs::remove(branch);
         const auto c = runProcess(spinscape({"continue", "--model", resource(model), "--free", "delta_e=-6:0", "--set",
-                                             "V=502", "--set", "h=0", "--set", "thrust=2100", "--start", "trim",
+                                             "V=502", "--set", "h=0", "--start", "trim", "--condition", "level",
                                              "--both", "--output", branch.string()}));
         ASSERT_EQ(c.exit_code, 0) << model << ": " << c.err;
         std::ifstream bin(branch);

@@ -243,7 +243,7 @@ TEST(PipelineCli, StartTrimPerformsTheTrimTheOptionsAskForOrIsRefused) {
                   .exit_code,
               0);
     const auto r =
-        runProcess(cmd({"continue", "--model", "f111a", "--free", "delta_e=-60:60", "--start",
+        runProcess(cmd({"continue", "--model", "f111a", "--free", "delta_e=-25:10", "--start",
                         "trim", "--condition", "level", "--set", "h=20000", "--set", "V=500",
                         "--max-steps", "3", "--special", (d / "b.json").string()}));
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -253,7 +253,7 @@ TEST(PipelineCli, StartTrimPerformsTheTrimTheOptionsAskForOrIsRefused) {
     expectSameValues(t.at("result").at("parameters"),
                      b.at("run").at("start").at("parameters_display"), "--start trim level");
     const auto refused =
-        runProcess(cmd({"continue", "--model", "f111a", "--free", "delta_e=-60:60", "--start",
+        runProcess(cmd({"continue", "--model", "f111a", "--free", "delta_e=-25:10", "--start",
                         "trim", "--set", "V=500", "--special", (d / "c.json").string()}));
     EXPECT_EQ(refused.exit_code, 2);
     EXPECT_EQ(countLines(refused.err), 1) << refused.err;

@@ -61,7 +61,10 @@ void BasinJob::validate(const DynamicalSystem& system) const {
         for (size_t m = 0; m < k; ++m)
             if (axes[m]->name == a->name) throw InputError("basin: axis '" + a->name + "' is given twice");
     }
-    if (gridCells() > 100000000u) throw InputError("basin: the grid has more than 1e8 cells");
+    // A hard cap even --allow-large keeps: a whole-grid result is held in memory per chunk.
+    if (gridCells() > 100000000u)
+        throw InputError("basin: the grid's " + std::to_string(gridCells()) +
+                         " cells exceed the limit of 1e8 cells per grid, which --allow-large keeps");
     if (x0.size() != system.stateCount() || parameters.size() != system.parameterCount())
         throw InputError("basin: base state/parameters do not match " + system.name());
     if (!(duration > 0.0)) throw InputError("basin: duration must be > 0 s");

@@ -184,7 +184,8 @@ nlohmann::json toJson(const BasinResult& result, const DynamicalSystem& system) 
 BasinResult basinResultFromJson(const nlohmann::json& j, const std::string& file,
                                 const DynamicalSystem& system, bool allow_large) {
     const JsonCursor root(j, file);
-    root.allowOnly({"format", "version", "job", "labels", "grid", "cells", "cancelled", "seconds"});
+    // "run" is the command's record (docs/pipeline.md): provenance, not part of the grid.
+    root.allowOnly({"format", "version", "job", "labels", "grid", "cells", "cancelled", "seconds", "run"});
     if (root.string("format", "") != "spinscape-basin-result")
         root.fail("expected \"format\": \"spinscape-basin-result\" (a file written by basin --json)");
     BasinResult r;

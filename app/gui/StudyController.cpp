@@ -54,7 +54,7 @@ void StudyController::cancelCurrent() {
 
 bool StudyController::busy() const {
     std::lock_guard lock(mutex_);
-    return running_ >= 0 || !queue_.empty();
+    return unfinished_ > 0 || !queue_.empty();
 }
 
 int StudyController::queuedCount() const {
@@ -73,6 +73,7 @@ void StudyController::workerLoop() {
             queue_.pop_front();
             cancel_ = false;
             running_ = job.id;
+            ++unfinished_;
         }
         QMetaObject::invokeMethod(this, [this, id = job.id] { emit runStarted(id); }, Qt::QueuedConnection);
         study::RunControl control;
@@ -93,6 +94,10 @@ void StudyController::deliver(const Job& job, study::Result result, bool final) 
     QMetaObject::invokeMethod(
         this,
         [this, id = job.id, generation = job.generation, final, r = std::move(result)]() mutable {
+            if (final) {
+                std::lock_guard lock(mutex_);
+                --unfinished_;
+            }
             if (!study_.find(id) || generation_[id] != generation) return;
             study_.setResult(id, std::move(r));
             emit resultChanged(id);

@@ -61,6 +61,9 @@ private:
     bool stopping_ = false;
     std::atomic<bool> cancel_{false};
     std::atomic<int> running_{-1};
+    /// Runs taken by the worker whose final result the GUI thread has not applied yet:
+    /// busy() holds until then, so a caller never reads a result still in flight.
+    int unfinished_ = 0;
     std::map<int, int> generation_;  ///< GUI thread only
     std::thread worker_;
 };

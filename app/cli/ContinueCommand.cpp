@@ -17,6 +17,7 @@
 #include "spinscape/core/continuation/ResultIO.h"
 #include "cli/RotaryValidColumn.h"
 #include "spinscape/core/io/AtomicFile.h"
+#include "spinscape/core/io/JsonText.h"
 
 namespace spinscape::app {
 namespace {
@@ -151,7 +152,7 @@ int run(const std::vector<std::string>& argv) {
             cont::writeBranchesCsv(*out, sys, branches);
     }
     if (auto sp = args.value("special")) {
-        nlohmann::json j = cont::resultsJson(sys, branches, {});
+        nlohmann::json j = cont::resultsJsonWithoutPoints(sys, branches, {});  // points go as text
         j["run"] = runRecord("continue", argv, loaded);
         j["run"]["free"] = {{"name", free.name},
                             {"min", sys.parameters()[static_cast<std::size_t>(free.index)].toDisplay(free.min)},
@@ -160,7 +161,7 @@ int run(const std::vector<std::string>& argv) {
         j["run"]["note"] = note;
         j["run"]["start"] = from.record;
         j["run"]["compute_seconds"] = clock.seconds();
-        an::writeJson(*sp, j);
+        core::writeFileAtomically(*sp, core::documentText(j, cont::resultPointsText(j, branches, {})));
     }
     // One line: the summary, then what was done to the start (if anything).
     std::cout << summary(sys, branches, free.index, shown) << (note.empty() ? "" : " [" + note + "]") << "\n";

@@ -16,6 +16,7 @@
 #include "spinscape/core/continuation/CurveIterator.h"
 #include "spinscape/core/continuation/ResultIO.h"
 #include "spinscape/core/io/AtomicFile.h"
+#include "spinscape/core/io/JsonText.h"
 
 namespace spinscape::app {
 namespace {
@@ -171,12 +172,12 @@ int run(const std::vector<std::string>& argv) {
         }
     }
     if (auto s = args.value("special")) {
-        nlohmann::json r = cont::resultsJson(sys, {}, {curve});
+        nlohmann::json r = cont::resultsJsonWithoutPoints(sys, {}, {curve});  // points go as text
         r["run"] = runRecord("curve", argv, loaded);
         r["run"]["from"] = path + "#" + selector;
         r["run"]["start"] = from.record;
         r["run"]["compute_seconds"] = clock.seconds();
-        core::analysis::writeJson(*s, r);
+        core::writeFileAtomically(*s, core::documentText(r, cont::resultPointsText(r, {}, {curve})));
     }
     std::ostringstream o;
     o << "curve: " << cont::toString(problem.type) << " curve in (" << first.name << ", " << second.name

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "spinscape/core/Error.h"
 #include "spinscape/core/io/AtomicFile.h"
@@ -17,14 +16,37 @@ using nlohmann::json;
 
 namespace {
 
-std::string fmt(double v) {
-    if (std::isnan(v)) return "nan";
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+/// printf's %.15g text of v ("nan", "inf", "-inf" where not finite), appended to out.
+void appendNumber(double v, std::string& out) {
+    if (std::isnan(v)) {
+        out += "nan";
+        return;
+    }
+    if (std::isinf(v)) {
+        out += v > 0 ? "inf" : "-inf";
+        return;
+    }
     // to_chars with a precision is specified as printf's %.15g (same text), at a fraction of
     // snprintf's cost: a branch CSV has a number per column per point.
     char buf[32];
     const auto end = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 15).ptr;
-    return std::string(buf, end);
+    out.append(buf, end);
+}
+
+/// ',' then the number: a CSV cell.
+void cell(double v, std::string& out) {
+    out += ',';
+    appendNumber(v, out);
+}
+
+void cell(long long v, std::string& out) {
+    out += ',';
+    out += std::to_string(v);
+}
+
+void cell(const std::string& v, std::string& out) {
+    out += ',';
+    out += v;
 }
 
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
@@ -64,19 +86,24 @@ json stabilityJson(const Stability& s) {
     return o;
 }
 
-void csvHeader(std::ostringstream& out, const DynamicalSystem& system) {
-    for (const auto& p : system.parameters()) out << ',' << p.header();
-    for (const auto& s : system.states()) out << ',' << s.header();
+void csvHeader(std::string& out, const DynamicalSystem& system) {
+    for (const auto& p : system.parameters()) cell(p.header(), out);
+    for (const auto& s : system.states()) cell(s.header(), out);
 }
 
-void csvValues(std::ostringstream& out, const DynamicalSystem& system, const Vector& p,
-               const Vector& x) {
-    for (size_t i = 0; i < system.parameters().size(); ++i) {
-        out << ',' << fmt(system.parameters()[i].toDisplay(p[static_cast<Eigen::Index>(i)]));
-    }
-    for (size_t i = 0; i < system.states().size(); ++i) {
-        out << ',' << fmt(system.states()[i].toDisplay(x[static_cast<Eigen::Index>(i)]));
-    }
+void csvValues(std::string& out, const DynamicalSystem& system, const Vector& p, const Vector& x) {
+    for (size_t i = 0; i < system.parameters().size(); ++i)
+        cell(system.parameters()[i].toDisplay(p[static_cast<Eigen::Index>(i)]), out);
+    for (size_t i = 0; i < system.states().size(); ++i)
+        cell(system.states()[i].toDisplay(x[static_cast<Eigen::Index>(i)]), out);
+}
+
+void csvStability(std::string& out, const Stability& s, const std::string& special) {
+    cell(s.label, out);
+    cell(static_cast<long long>(s.n_unstable_real), out);
+    cell(static_cast<long long>(s.n_unstable_complex), out);
+    cell(special, out);
+    out += '\n';
 }
 
 template <typename T>
@@ -122,42 +149,44 @@ std::vector<std::string> specialLabels(const std::vector<SpecialPoint>& specials
 }  // namespace
 
 std::string branchesCsv(const DynamicalSystem& system, const std::vector<Branch>& branches) {
-    std::ostringstream out;
-    out << "branch,index,arclength";
+    std::string out = "branch,index,arclength";
     csvHeader(out, system);
-    out << ",stability,n_unstable_real,n_unstable_complex,special\n";
+    out += ",stability,n_unstable_real,n_unstable_complex,special\n";
     for (size_t b = 0; b < branches.size(); ++b) {
         const Branch& br = branches[b];
+        out.reserve(out.size() + br.points.size() * 24 * (3 + system.parameters().size() + system.states().size()));
         // One row per point; located special points are points of the branch already.
         const std::vector<std::string> specials = specialLabels(br.special_points, br.points.size());
         for (size_t i = 0; i < br.points.size(); ++i) {
             const BranchPoint& p = br.points[i];
-            out << b << ',' << i << ',' << fmt(p.arclength);
+            out += std::to_string(b);
+            cell(static_cast<long long>(i), out);
+            cell(p.arclength, out);
             csvValues(out, system, br.parametersAt(i), p.state);
-            out << ',' << p.stability.label << ',' << p.stability.n_unstable_real << ','
-                << p.stability.n_unstable_complex << ',' << specials[i] << '\n';
+            csvStability(out, p.stability, specials[i]);
         }
     }
-    return out.str();
+    return out;
 }
 
 std::string curveCsv(const DynamicalSystem& system, const Curve& curve) {
-    std::ostringstream out;
-    out << "index,arclength";
+    std::string out = "index,arclength";
     csvHeader(out, system);
-    out << ",frequency[rad/s],kappa,lyapunov,fold_coefficient,stability,n_unstable_real,"
+    out += ",frequency[rad/s],kappa,lyapunov,fold_coefficient,stability,n_unstable_real,"
            "n_unstable_complex,special\n";
     const std::vector<std::string> specials = specialLabels(curve.special_points, curve.points.size());
     for (size_t i = 0; i < curve.points.size(); ++i) {
         const CurvePoint& p = curve.points[i];
-        out << i << ',' << fmt(p.arclength);
+        out += std::to_string(i);
+        cell(p.arclength, out);
         csvValues(out, system, curve.parametersAt(i), p.state);
-        out << ',' << fmt(p.frequency) << ',' << fmt(p.kappa) << ',' << fmt(p.lyapunov) << ','
-            << fmt(p.fold_coefficient) << ',' << p.stability.label << ','
-            << p.stability.n_unstable_real << ',' << p.stability.n_unstable_complex << ','
-            << specials[i] << '\n';
+        cell(p.frequency, out);
+        cell(p.kappa, out);
+        cell(p.lyapunov, out);
+        cell(p.fold_coefficient, out);
+        csvStability(out, p.stability, specials[i]);
     }
-    return out.str();
+    return out;
 }
 
 void writeBranchesCsv(const std::filesystem::path& path, const DynamicalSystem& system,
@@ -217,9 +246,11 @@ json toJson(const DynamicalSystem& system, const SpecialPoint& sp) {
             {"note", sp.note}};
 }
 
-json toJson(const DynamicalSystem& system, const Branch& b) {
+namespace {
+
+json branchJson(const DynamicalSystem& system, const Branch& b, bool with_points) {
     json points = json::array();
-    for (size_t i = 0; i < b.points.size(); ++i) {
+    for (size_t i = 0; with_points && i < b.points.size(); ++i) {
         const BranchPoint& p = b.points[i];
         json row = json::object();
         row["parameter"] = number(p.parameter);
@@ -254,9 +285,10 @@ json toJson(const DynamicalSystem& system, const Branch& b) {
             {"special_points", std::move(specials)}};
 }
 
-json toJson(const DynamicalSystem& system, const Curve& c) {
+json curveJson(const DynamicalSystem& system, const Curve& c, bool with_points) {
     json points = json::array();
     for (const CurvePoint& p : c.points) {
+        if (!with_points) break;
         json row = json::object();
         row["parameters"] = json::array({number(p.parameters[0]), number(p.parameters[1])});
         row["state"] = vectorJson(p.state);
@@ -289,24 +321,41 @@ json toJson(const DynamicalSystem& system, const Curve& c) {
             {"special_points", std::move(specials)}};
 }
 
-json resultsJson(const DynamicalSystem& system, const std::vector<Branch>& branches,
-                 const std::vector<Curve>& curves) {
+json results(const DynamicalSystem& system, const std::vector<Branch>& branches,
+             const std::vector<Curve>& curves, bool with_points) {
     json out = {{"system", system.name()}, {"branches", json::array()}, {"curves", json::array()},
                 {"special_points", json::array()}};
     for (const auto& b : branches) {
-        out["branches"].push_back(toJson(system, b));
+        out["branches"].push_back(branchJson(system, b, with_points));
         for (const auto& sp : b.special_points) out["special_points"].push_back(toJson(system, sp));
     }
     for (const auto& c : curves) {
-        out["curves"].push_back(toJson(system, c));
+        out["curves"].push_back(curveJson(system, c, with_points));
         for (const auto& sp : c.special_points) out["special_points"].push_back(toJson(system, sp));
     }
     return out;
 }
 
+}  // namespace
+
+json toJson(const DynamicalSystem& system, const Branch& b) { return branchJson(system, b, true); }
+
+json toJson(const DynamicalSystem& system, const Curve& c) { return curveJson(system, c, true); }
+
+json resultsJson(const DynamicalSystem& system, const std::vector<Branch>& branches,
+                 const std::vector<Curve>& curves) {
+    return results(system, branches, curves, true);
+}
+
+json resultsJsonWithoutPoints(const DynamicalSystem& system, const std::vector<Branch>& branches,
+                              const std::vector<Curve>& curves) {
+    return results(system, branches, curves, false);
+}
+
 void writeResultsJson(const std::filesystem::path& path, const DynamicalSystem& system,
                       const std::vector<Branch>& branches, const std::vector<Curve>& curves) {
-    writeFileAtomically(path, documentText(resultsJson(system, branches, curves)));
+    const json document = resultsJsonWithoutPoints(system, branches, curves);
+    writeFileAtomically(path, documentText(document, resultPointsText(document, branches, curves)));
 }
 
 ContinuationOptions optionsFromJson(const json& j, const std::string& where) {

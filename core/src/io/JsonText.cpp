@@ -14,7 +14,9 @@ bool plainText(const std::string& s) {
     return true;
 }
 
-void appendString(const std::string& s, std::string& out) {
+}  // namespace
+
+void appendJsonString(const std::string& s, std::string& out) {
     if (!plainText(s)) {
         out += nlohmann::json(s).dump();  // escapes, and refuses invalid UTF-8
         return;
@@ -26,7 +28,7 @@ void appendString(const std::string& s, std::string& out) {
 
 /// The shortest text that reads back as the same double (std::to_chars, Ryu in libstdc++:
 /// a third of nlohmann's Grisu output cost, and numbers are most of a result document).
-void appendDouble(double v, std::string& out) {
+void appendJsonNumber(double v, std::string& out) {
     if (!std::isfinite(v)) {
         out += "null";  // what nlohmann's dump writes for NaN and infinity
         return;
@@ -40,14 +42,23 @@ void appendDouble(double v, std::string& out) {
     if (integral_looking) out += ".0";  // stays a floating-point number when read back
 }
 
-void append(const nlohmann::json& j, int depth, int expanded_levels, std::string& out) {
+namespace {
+
+void append(const nlohmann::json& j, int depth, int expanded_levels, const PrerenderedValues* prerendered,
+            std::string& out) {
     switch (j.type()) {
-        case nlohmann::json::value_t::number_float: appendDouble(j.get<double>(), out); return;
-        case nlohmann::json::value_t::string: appendString(j.get_ref<const std::string&>(), out); return;
+        case nlohmann::json::value_t::number_float: appendJsonNumber(j.get<double>(), out); return;
+        case nlohmann::json::value_t::string: appendJsonString(j.get_ref<const std::string&>(), out); return;
         case nlohmann::json::value_t::object:
         case nlohmann::json::value_t::array: break;
         default: out += j.dump(); return;  // integers, booleans, null
     }
+    if (prerendered)
+        for (const auto& [value, text] : *prerendered)
+            if (value == &j) {
+                out += text;
+                return;
+            }
     const bool object = j.is_object();
     const bool expanded = depth < expanded_levels && !j.empty();
     out += object ? '{' : '[';
@@ -60,10 +71,10 @@ void append(const nlohmann::json& j, int depth, int expanded_levels, std::string
             out.append(static_cast<std::size_t>(depth + 1), ' ');
         }
         if (object) {
-            appendString(it.key(), out);
+            appendJsonString(it.key(), out);
             out += expanded ? ": " : ":";
         }
-        append(*it, depth + 1, expanded_levels, out);
+        append(*it, depth + 1, expanded_levels, prerendered, out);
     }
     if (expanded) {
         out += '\n';
@@ -76,7 +87,15 @@ void append(const nlohmann::json& j, int depth, int expanded_levels, std::string
 
 std::string documentText(const nlohmann::json& document, int expanded_levels) {
     std::string out;
-    append(document, 0, expanded_levels, out);
+    append(document, 0, expanded_levels, nullptr, out);
+    out += '\n';
+    return out;
+}
+
+std::string documentText(const nlohmann::json& document, const PrerenderedValues& prerendered,
+                         int expanded_levels) {
+    std::string out;
+    append(document, 0, expanded_levels, &prerendered, out);
     out += '\n';
     return out;
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "spinscape/core/DynamicalSystem.h"
@@ -40,6 +41,18 @@ nlohmann::json resultsJson(const DynamicalSystem& system, const std::vector<Bran
                            const std::vector<Curve>& curves);
 void writeResultsJson(const std::filesystem::path& path, const DynamicalSystem& system,
                       const std::vector<Branch>& branches, const std::vector<Curve>& curves);
+
+/// resultsJson with every branch's and curve's "points" left an empty array: the points are
+/// most of a result document, and resultPointsText writes them as text without building
+/// them as JSON first. Members may be added to the document, but its "branches" and
+/// "curves" arrays must stay as they are (the text is keyed by their members' addresses).
+nlohmann::json resultsJsonWithoutPoints(const DynamicalSystem& system, const std::vector<Branch>& branches,
+                                        const std::vector<Curve>& curves);
+/// The text of each "points" member of such a document, for documentText(document, text) in
+/// its default layout: the same text documentText(resultsJson(...)) has there, byte for byte.
+/// (The type is core::PrerenderedValues of io/JsonText.h, spelt out to keep this header light.)
+std::vector<std::pair<const nlohmann::json*, std::string>> resultPointsText(
+    const nlohmann::json& document, const std::vector<Branch>& branches, const std::vector<Curve>& curves);
 
 /// Inverses for reproduction and for starting a curve from a saved special point. Throw
 /// InputError naming `where` and the JSON path of the bad field.

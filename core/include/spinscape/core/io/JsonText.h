@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace spinscape::core {
 
@@ -13,5 +15,17 @@ namespace spinscape::core {
 /// space per level, deeper ones are compact. Ends with a newline. Parses back to `document`;
 /// non-finite numbers become null, as in nlohmann's dump.
 std::string documentText(const nlohmann::json& document, int expanded_levels = 4);
+
+/// Values of a document, by address, whose text is given instead of taken from the DOM: a
+/// writer can put the bulk of a document (a branch's points) straight into text and leave
+/// an empty placeholder in the DOM. The text must be what documentText would write there.
+using PrerenderedValues = std::vector<std::pair<const nlohmann::json*, std::string>>;
+std::string documentText(const nlohmann::json& document, const PrerenderedValues& prerendered,
+                         int expanded_levels = 4);
+
+/// The pieces documentText writes: a double as the shortest text that reads back exactly
+/// (null when not finite), a string quoted and escaped.
+void appendJsonNumber(double v, std::string& out);
+void appendJsonString(const std::string& s, std::string& out);
 
 }  // namespace spinscape::core

@@ -13,7 +13,13 @@ namespace spinscape::core::analysis {
 
 namespace {
 
-bool allFinite(const Vector& v) { return v.allFinite(); }
+/// A plain loop: Eigen's allFinite on these 5-12 entry dynamic vectors cost more than the
+/// elimination's pivot search (a tenth of a Newton iteration in discovery).
+bool allFinite(const Vector& v) {
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+        if (!std::isfinite(v[i])) return false;
+    return true;
+}
 
 /// A x = b for the small dense systems of equilibria (n <= 12): Gaussian elimination with
 /// partial pivoting, in place (A, column-major, is overwritten, b becomes x). Eigen's LU on
@@ -26,8 +32,12 @@ template <int N>
 bool eliminate(double* A, double* b, Eigen::Index n_runtime) {
     const Eigen::Index n = N > 0 ? N : n_runtime;
     auto a = [A, n](Eigen::Index i, Eigen::Index j) -> double& { return A[i + j * n]; };
+    // The singular threshold's scan also refuses a non-finite A (one pass instead of two).
     double largest = 0.0;
-    for (Eigen::Index k = 0; k < n * n; ++k) largest = std::max(largest, std::abs(A[k]));
+    for (Eigen::Index k = 0; k < n * n; ++k) {
+        if (!std::isfinite(A[k])) return false;
+        largest = std::max(largest, std::abs(A[k]));
+    }
     const double threshold = largest * static_cast<double>(n) * std::numeric_limits<double>::epsilon();
     if (!(threshold > 0.0)) return false;
     for (Eigen::Index k = 0; k < n; ++k) {
@@ -113,7 +123,7 @@ double EquilibriumSolver::distance(const Vector& a, const Vector& b) const {
 
 bool EquilibriumSolver::newtonDirection(const Vector& x, const Vector& p) {
     system_.evaluateWithJacobian(x, p, f_, J_);
-    if (!allFinite(f_) || !J_.allFinite()) return false;
+    if (!allFinite(f_)) return false;  // a non-finite J_ is refused by the elimination
     dx_ = -f_;
     if (!solveInPlace(J_, dx_)) return false;
     return allFinite(dx_);

@@ -25,6 +25,7 @@ public:
         Cz_delta_e_ = d.Cz_delta_e();
         a_ = d.Ixz / d.Ix;  // eq. 3: pdot - (Ixz/Ix) rdot
         c_ = d.Ixz / d.Iz;  // eq. 5: rdot - (Ixz/Iz) pdot
+        jk_ = jacobianConstants();
         buildVariables();
     }
 
@@ -71,6 +72,15 @@ public:
                qS_ * d_.cbar_m / d_.Iy * Cm;
     }
 
+    /// df/dx by hand: eqs 1-7 are linear in the Table 1 derivatives, so the Jacobian is a few
+    /// dozen products where forward AD carried a 5-entry gradient through every operation (a
+    /// third of a scripted `continue --discover`, issue 9). A test holds it to AD's.
+    void jacobianState(ConstVectorRef x, ConstVectorRef, MatrixRef J) const override { stateJacobian(x.data(), J); }
+    void evaluateWithJacobian(ConstVectorRef x, ConstVectorRef p, VectorRef f, MatrixRef J) const override {
+        this->evaluate(x, p, f);
+        stateJacobian(x.data(), J);
+    }
+
     /// Delta alpha = alpha - alpha0 and Delta delta_e = delta_e - delta_e0 (the paper's axes).
     void evaluateOutputs(ConstVectorRef x, ConstVectorRef p, VectorRef y) const override {
         y[0] = x[1] - d_.alpha0_rad;
@@ -87,8 +97,78 @@ private:
         return {std::move(name), std::move(group), (l + a_ * n) / det, m, (n + c_ * l) / det};
     }
 
+    void stateJacobian(const double* x, MatrixRef out) const {
+        // Filled in a local N x N array and copied: Eigen's setZero and indexing on a
+        // strided Ref cost as much as the products themselves.
+        Eigen::Matrix<double, N, N> J = Eigen::Matrix<double, N, N>::Zero();
+        fill(x, J);
+        double* m = out.data();
+        const Eigen::Index ld = out.outerStride();
+        for (int j = 0; j < N; ++j)
+            for (int i = 0; i < N; ++i) m[i + j * ld] = J(i, j);
+    }
+
+    void fill(const double* x, Eigen::Matrix<double, N, N>& J) const {
+        const double beta = x[0], alpha = x[1], P = x[2], Q = x[3], R = x[4];
+        const double gV = d_.g_mps2 / d_.V_mps;
+        const double sa = std::sin(alpha), ca = std::cos(alpha);
+        // Eq. 1: P sin(alpha) - R cos(alpha) + y-hat;  eq. 2: -P beta + Q + z-hat.
+        J(0, 0) = k_force_ * d_.Cy_beta;
+        J(0, 1) = P * ca + R * sa;
+        J(0, 2) = sa;
+        J(0, 4) = -ca + k_force_ * d_.Cy_r;
+        J(1, 0) = -P;
+        J(1, 1) = k_force_ * Cz_alpha_;
+        J(1, 2) = -beta;
+        J(1, 3) = 1.0;
+        if constexpr (N == 7) {
+            const double phi = x[5], theta = x[6];
+            const double sp = std::sin(phi), cp = std::cos(phi), st = std::sin(theta), ct = std::cos(theta);
+            const double tt = st / ct;
+            J(0, 5) = gV * cp * ct;
+            J(0, 6) = -gV * sp * st;
+            J(1, 5) = -gV * sp * ct;
+            J(1, 6) = -gV * cp * st;
+            // Eq. 6: P + (Q sin(phi) + R cos(phi)) tan(theta);  eq. 7: Q cos(phi) - R sin(phi).
+            J(5, 2) = 1.0;
+            J(5, 3) = sp * tt;
+            J(5, 4) = cp * tt;
+            J(5, 5) = (Q * cp - R * sp) * tt;
+            J(5, 6) = (Q * sp + R * cp) / (ct * ct);
+            J(6, 3) = cp;
+            J(6, 4) = -sp;
+            J(6, 5) = -Q * sp - R * cp;
+        }
+        // Eqs 3 and 5 through b1 and b3 (see rhs), then the Ixz coupling solved.
+        const JacobianConstants& k = jk_;
+        const double db1[5] = {k.l_beta, 0.0, a_ * Q + k.l_p, k.i1 * R + a_ * P, k.i1 * Q + k.l_r};
+        const double db3[5] = {k.n_beta, 0.0, k.i3 * Q + k.n_p, k.i3 * P - c_ * R, -c_ * Q + k.n_r};
+        for (int j = 0; j < 5; ++j) {
+            J(2, j) = (db1[j] + a_ * db3[j]) * k.inv_det;
+            J(4, j) = (db3[j] + c_ * db1[j]) * k.inv_det;
+        }
+        // Eq. 4 with C_m's alpha-dot term through eq. 2.
+        for (int j = 0; j < N; ++j) J(3, j) = k.m_alphadot * J(1, j);
+        J(3, 1) += k.m_alpha;
+        J(3, 2) += k.m_rp * R - k.m_ixz2 * P;
+        J(3, 3) += k.m_q;
+        J(3, 4) += k.m_rp * P + k.m_ixz2 * R;
+    }
+
+    /// The constant factors of stateJacobian, formed once.
+    struct JacobianConstants {
+        double l_beta, l_p, l_r, n_beta, n_p, n_r, i1, i3, inv_det, m_alphadot, m_alpha, m_q, m_rp, m_ixz2;
+    };
+    JacobianConstants jacobianConstants() const {
+        const double kl = qS_ * d_.b_m / d_.Ix, kn = qS_ * d_.b_m / d_.Iz, km = qS_ * d_.cbar_m / d_.Iy;
+        return {kl * d_.Cl_beta, kl * d_.Cl_p, kl * d_.Cl_r, kn * d_.Cn_beta, kn * d_.Cn_p, kn * d_.Cn_r,
+                -(d_.Iz - d_.Iy) / d_.Ix, -(d_.Iy - d_.Ix) / d_.Iz, 1.0 / (1.0 - a_ * c_), km * d_.Cm_alphadot,
+                km * d_.Cm_alpha, km * d_.Cm_q, (d_.Iz - d_.Ix) / d_.Iy, 2.0 * d_.Ixz / d_.Iy};
+    }
+
     AlflexData d_;
     double qS_ = 0, k_force_ = 0, Cz_alpha_ = 0, Cz_delta_e_ = 0, a_ = 0, c_ = 0;
+    JacobianConstants jk_{};
 };
 
 template <int N>

@@ -73,6 +73,43 @@ TEST(Alflex, MirrorSymmetryAndJacobiansAreExact) {
     }
 }
 
+// The state Jacobian is written by hand (AlflexSystem::stateJacobian): held to Richardson-
+// extrapolated central differences (error O(h^4)) far from the trim, every entry, both
+// formulations, including phi and theta near the Euler singularity's neighbourhood.
+TEST(Alflex, HandWrittenJacobianEqualsExtrapolatedDifferences) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> U(-1, 1);
+    for (const char* f : {"alflex5", "alflex7"}) {
+        auto sys = loadModel("alflex", f);
+        const Eigen::Index n = sys->stateCount();
+        for (int trial = 0; trial < 30; ++trial) {
+            Vector x(n), p(3);
+            x.head(5) << 0.6 * U(rng), 0.3 + 0.8 * U(rng), 4.0 * U(rng), 2.0 * U(rng), 4.0 * U(rng);
+            if (n == 7) x.tail(2) << 3.0 * U(rng), 1.3 * U(rng);
+            p << 10 * kDeg * U(rng), 20 * kDeg * U(rng), 5 * kDeg * U(rng);
+            Matrix J(n, n), Jf(n, n);
+            Vector f(n);
+            sys->jacobianState(x, p, J);
+            sys->evaluateWithJacobian(x, p, f, Jf);
+            EXPECT_EQ(J, Jf) << f;
+            EXPECT_EQ(f, (*sys)(x, p));
+            auto central = [&](Eigen::Index j, double h) {
+                Vector xp = x, xm = x;
+                xp[j] += h;
+                xm[j] -= h;
+                return Vector(((*sys)(xp, p) - (*sys)(xm, p)) / (2 * h));
+            };
+            for (Eigen::Index j = 0; j < n; ++j) {
+                const double h = 1e-3;
+                const Vector richardson = (4.0 * central(j, h / 2) - central(j, h)) / 3.0;
+                for (Eigen::Index i = 0; i < n; ++i)
+                    EXPECT_NEAR(J(i, j), richardson[i], 1e-9 * std::max(1.0, std::abs(richardson[i])))
+                        << f << " df" << i << "/dx" << j << " trial " << trial;
+            }
+        }
+    }
+}
+
 TEST(Alflex, SevenStateEqualsFiveStateAtTheReferenceAttitude) {
     auto s5 = loadModel("alflex", "alflex5");
     auto s7 = loadModel("alflex", "alflex7");

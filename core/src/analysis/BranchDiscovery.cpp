@@ -176,6 +176,22 @@ BranchDiscoveryResult discoverBranches(const ContinuationProblem& problem,
         }
     };
 
+    // A root accepted near a fold (residual up to sqrt(tolerance)) can converge under the
+    // continuation's tighter Newton to a neighbouring point of a known branch, which then
+    // came out twice (the F-111A elevator branch four times): the corrected start decides.
+    // A root outside the model's tables gives a one-point branch that cannot be traced.
+    auto addUnlessKnown = [&](Branch b, BranchOrigin origin) {
+        if (b.points.empty()) return;
+        if (b.points.size() == 1 && b.stop_forward == continuation::StopReason::OutsideValidRegion &&
+            b.stop_backward == continuation::StopReason::OutsideValidRegion) {
+            ++result.outside_valid_region;
+            return;
+        }
+        const BranchPoint& start = b.points[std::min(b.start_index, b.points.size() - 1)];
+        if (onAnyBranch(start.state, start.parameter)) return;
+        add(std::move(b), origin, -1);
+    };
+
     if (problem.start_state.size() != 0) add(continuation::continueBothDirections(problem, options),
                                              BranchOrigin::Start, -1);
     const double lambda0 = problem.parameters[free];
@@ -183,8 +199,8 @@ BranchDiscoveryResult discoverBranches(const ContinuationProblem& problem,
         if (x.size() != system.stateCount() || !x.allFinite())
             throw InputError("branch discovery: an extra start state has the wrong size or is not finite");
         if (onAnyBranch(x, lambda0)) continue;
-        add(continuation::continueBothDirections(problemAt(problem, x, lambda0), options),
-            BranchOrigin::Start, -1);
+        addUnlessKnown(continuation::continueBothDirections(problemAt(problem, x, lambda0), options),
+                       BranchOrigin::Start);
     }
     std::vector<double> samples = d.multistart ? d.sample_parameters : std::vector<double>{};
     if (samples.empty() && d.multistart) {
@@ -204,8 +220,8 @@ BranchDiscoveryResult discoverBranches(const ContinuationProblem& problem,
         result.newton_solves += found.newton_solves + found.deflated_solves;
         for (const Vector& x : found.equilibria) {
             if (onAnyBranch(x, lambda)) continue;
-            add(continuation::continueBothDirections(problemAt(problem, x, lambda), options),
-                BranchOrigin::Discovered, -1);
+            addUnlessKnown(continuation::continueBothDirections(problemAt(problem, x, lambda), options),
+                           BranchOrigin::Discovered);
         }
     }
     if (d.switch_at_branch_points) {

@@ -55,6 +55,9 @@ struct BranchDiscoveryResult {
     std::vector<DiscoveredBranch> branches;
     int equilibria_found = 0;   ///< distinct equilibria at the sample parameters
     int newton_solves = 0;
+    /// Discovered equilibria outside the model's valid region (its tables), where no branch
+    /// can be traced: counted, not returned as one-point branches.
+    int outside_valid_region = 0;
 };
 
 /// Runs the discovery above. problem.start_state may be empty (size 0): then only

@@ -134,7 +134,7 @@ HopfEquations::HopfEquations(const DynamicalSystem& system,
     : system_(system), n_(system.stateCount()), k_(std::move(free_parameters)),
       p_(std::move(parameters)) {
     const Eigen::Index nk = static_cast<Eigen::Index>(k_.size());
-    x_ = v_ = v0_ = Fv_ = xh_ = col_ = Vector::Zero(n_);
+    x_ = v_ = v0_ = Fv_ = xh_ = col_ = w_ = Vector::Zero(n_);
     J_ = Matrix::Zero(n_, n_);
     Jp_ = Matrix::Zero(n_, nk);
     D1_ = D2_ = Jplus_ = Jminus_ = Matrix::Zero(n_, n_ + nk);
@@ -206,7 +206,7 @@ bool HopfEquations::evaluate(const Vector& u, Vector& G, Matrix& DG) {
     col_.noalias() = J_ * Fv_;
     G.segment(n, n) = col_ + kappa * v_;
     G[2 * n] = v0_.dot(v_) - 1.0;
-    G[2 * n + 1] = v0_.dot(Fv_);
+    G[2 * n + 1] = linear_ ? w_.dot(v_) : v0_.dot(Fv_);
     directional(v_, D2_);   // (F v)_z
     directional(Fv_, D1_);  // (F u)_z at fixed u = F v
     D1_.noalias() += J_ * D2_;  // (F F v)_z = F_z (F v) + F (F_z v)
@@ -219,6 +219,10 @@ bool HopfEquations::evaluate(const Vector& u, Vector& G, Matrix& DG) {
     DG.block(n, n, n, n).diagonal().array() += kappa;
     DG.block(n, 2 * n, n, 1) = v_;
     DG.block(2 * n, n, 1, n) = v0_.transpose();
+    if (linear_) {
+        DG.block(2 * n + 1, n, 1, n) = w_.transpose();
+        return true;
+    }
     DG.block(2 * n + 1, 0, 1, n) = v0_.transpose() * D2_.leftCols(n);
     DG.block(2 * n + 1, n, 1, n) = v0_.transpose() * J_;
     DG.block(2 * n + 1, 2 * n + 1, 1, nk) = v0_.transpose() * D2_.rightCols(nk);
@@ -233,6 +237,7 @@ void HopfEquations::accept(const Vector& u) {
     parametersFor(u);
     system_.jacobianState(x_, p_, J_);
     Fv_.noalias() = J_ * v_;
+    if (linear_) return acceptLinear();
     const double fv2 = Fv_.squaredNorm();
     Vector candidate = fv2 > 0.0 ? Vector(v_ - (v_.dot(Fv_) / fv2) * Fv_) : v_;
     const double s = candidate.dot(v_);

@@ -163,16 +163,28 @@ StepOutcome CurveIterator::Impl::start() {
         u << problem.start_state, problem.parameters[problem.free_parameters[0]],
             problem.parameters[problem.free_parameters[1]];
     } else {
-        u = hopf->initialize(problem.start_state, problem.parameters);
-        if (u.size() == 0) return finish(StopReason::NotConverging, "no complex pair at start");
+        // A double zero eigenvalue (a fold curve's BT) starts on kappa = 0 itself, held
+        // there by the correction, so the BT is the curve's first point (HopfBogdanovTakensStart.cpp).
+        u = hopf->initializeAtBogdanovTakens(problem.start_state, problem.parameters);
+        at_bogdanov_takens = u.size() > 0;
+        if (!at_bogdanov_takens) u = hopf->initialize(problem.start_state, problem.parameters);
+        if (u.size() == 0) {
+            return finish(StopReason::NotConverging,
+                          "no complex pair and no double zero eigenvalue (BT) at start");
+        }
     }
-    if (!stepper->pointWithFixedUnknown(ip2, u[ip2], u)) {
-        return finish(StopReason::NotConverging, "start did not converge onto the curve");
+    const Eigen::Index held = at_bogdanov_takens ? 2 * n : ip2;
+    if (!stepper->pointWithFixedUnknown(held, u[held], u)) {
+        return finish(StopReason::NotConverging, at_bogdanov_takens
+                                                     ? "start did not converge onto the Hopf curve at the BT"
+                                                     : "start did not converge onto the curve");
     }
     Eigen::JacobiSVD<Matrix> svd(stepper->corrector().jacobian(), Eigen::ComputeFullV);
     Vector guess = svd.matrixV().col(u.size() - 1);
     Eigen::Index lead = ip1;
     if (std::abs(guess[ip1]) < 1e-8) lead = ip2;
+    // From a BT, Forward is the Hopf side (kappa = omega^2 grows), Backward the neutral saddles.
+    if (at_bogdanov_takens) lead = 2 * n;
     if (guess[lead] * static_cast<double>(static_cast<int>(direction)) < 0.0) guess = -guess;
     Vector t(u.size());
     double det = 0.0;

@@ -53,6 +53,7 @@ struct CurveIterator::Impl {
     double arclength = 0.0;
     int computed_points = 0;  ///< points from steps (max_steps), not inserted special points
     bool started = false, finished = false;
+    bool at_bogdanov_takens = false;  ///< a Hopf curve started at a double zero (BT)
     StopReason reason = StopReason::None;
     const std::atomic<bool>* external_cancel = nullptr;
     std::atomic<bool> cancel_requested{false};

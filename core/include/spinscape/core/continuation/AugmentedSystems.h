@@ -75,6 +75,13 @@ public:
     /// Initial (v, kappa) from the complex pair of F nearest the imaginary axis at (x, p);
     /// returns the unknown vector u, or an empty vector if F has no complex pair.
     Vector initialize(const Vector& x, const Vector& p);
+    /// Start at a Bogdanov-Takens point (a double zero eigenvalue of F at (x, p), e.g. the BT
+    /// of a fold curve): kappa = 0 and v the generalised null vector q1 (F q1 = q0, F q0 = 0,
+    /// q1 orthogonal to q0). There <v0, F v> = 0 is singular (v0^T F = 0 for v0 = q1, and
+    /// v = q0 makes (F^2 + kappa I) v = 0 degenerate), so this system then closes with the
+    /// linear <w, v> = 0, w the part of F v orthogonal to v, which is regular through BT
+    /// (HopfBogdanovTakensStart.cpp). Empty if F has no double zero eigenvalue there.
+    Vector initializeAtBogdanovTakens(const Vector& x, const Vector& p);
     Eigen::Index unknownCount() const override {
         return 2 * n_ + 1 + static_cast<Eigen::Index>(k_.size());
     }
@@ -86,11 +93,15 @@ public:
 
 private:
     void directional(const Vector& dir, Matrix& out);
+    /// accept() of the linear closure: v0 = v / |v|^2, w = the part of F v orthogonal to v.
+    void acceptLinear();
     const DynamicalSystem& system_;
     Eigen::Index n_;
     std::vector<Eigen::Index> k_;
     Vector p_, x_, v_, v0_, Fv_, xh_, col_;
     Matrix J_, Jp_, D1_, D2_, Jplus_, Jminus_;
+    Vector w_;             ///< <w, v> = 0 replaces <v0, F v> = 0 when linear_ (BT start)
+    bool linear_ = false;
 };
 
 }  // namespace spinscape::core::continuation

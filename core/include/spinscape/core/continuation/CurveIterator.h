@@ -13,7 +13,9 @@ namespace spinscape::core::continuation {
 
 class CurveIterator {
 public:
-    /// Forward: the first free parameter increases at the start (if it moves at all).
+    /// Forward: the first free parameter increases at the start (if it moves at all); a Hopf
+    /// curve started at a Bogdanov-Takens point (a double zero, e.g. a fold curve's BT):
+    /// kappa = omega^2 increases, into Hopf points; Backward there follows the neutral saddles.
     /// The first step() corrects the start point onto the curve (or NotConverging).
     CurveIterator(CurveProblem problem, ContinuationOptions options,
                   Direction direction = Direction::Forward);

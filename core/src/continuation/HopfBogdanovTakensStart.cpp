@@ -1,0 +1,87 @@
+// The Hopf curve's start at a Bogdanov-Takens point (issue 10 item 7: the Hopf curve from a
+// fold curve's BT). At a BT, F has a double zero eigenvalue with one Jordan block,
+// F q0 = 0, F q1 = q0 (Kuznetsov, Elements of Applied Bifurcation Theory, sec. 8.4), and the
+// Hopf curve (kappa = omega^2 -> 0) passes through it tangent to the fold curve in the
+// parameter plane.
+//
+// The standard closure <v0, v> = 1, <v0, F v> = 0 (Kuznetsov sec. 10.2.2) is singular at the
+// BT itself for either solution v in span{q0, q1}: for v = q1 the row v0^T F vanishes there
+// (v0 = q1 is a left null vector of F restricted to the plane), and for v = q0 (F v = 0) the
+// equations (F^2 + kappa I) v = 0 lose the trace condition. Curves from an HB step over that
+// point; a start on it cannot. The linear closure <v0, v> = 1, <w, v> = 0 with w the part of
+// F v orthogonal to v keeps v = q1 (F v = |q1|^-1 q0 != 0) and is regular through the BT,
+// on the Hopf side (a complex pair, never an eigenvector in the plane) and on the
+// neutral-saddle side away from the plane's real eigenvectors.
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "spinscape/core/continuation/AugmentedSystems.h"
+
+namespace spinscape::core::continuation {
+
+namespace {
+// Both eigenvalues of least modulus below this fraction of |F| (max entry, at least 1):
+// a double zero. A BT located to the default tolerance has |lambda| ~ 1e-5 |F| or less;
+// a Hopf point with omega this small relative to the system's rates is one in all but name.
+constexpr double kDoubleZero = 1e-3;
+}  // namespace
+
+Vector HopfEquations::initializeAtBogdanovTakens(const Vector& x, const Vector& p) {
+    p_ = p;
+    system_.jacobianState(x, p_, J_);
+    if (n_ < 2 || !J_.allFinite()) return {};
+    Eigen::EigenSolver<Matrix> eig(J_, false);
+    if (eig.info() != Eigen::Success) return {};
+    std::vector<double> modulus(static_cast<std::size_t>(n_));
+    for (Eigen::Index i = 0; i < n_; ++i) modulus[static_cast<std::size_t>(i)] = std::abs(eig.eigenvalues()[i]);
+    std::sort(modulus.begin(), modulus.end());
+    const double scale = std::max(1.0, J_.cwiseAbs().maxCoeff());
+    if (modulus[1] > kDoubleZero * scale) return {};
+    // A third eigenvalue as small is a degeneracy of higher codimension, not a BT.
+    if (n_ > 2 && modulus[2] <= kDoubleZero * scale) return {};
+    Eigen::JacobiSVD<Matrix> svd(J_, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Vector q0 = svd.matrixV().col(n_ - 1);
+    const Vector w0 = svd.matrixU().col(n_ - 1);
+    // [F w0; q0^T 0][q1; g] = [q0; 0]: regular for a one-dimensional kernel. q1 is then
+    // orthogonal to q0, and g = <w0, q0> is the fold curve's BT test, ~0 here.
+    Matrix M = Matrix::Zero(n_ + 1, n_ + 1);
+    M.topLeftCorner(n_, n_) = J_;
+    M.col(n_).head(n_) = w0;
+    M.row(n_).head(n_) = q0.transpose();
+    Vector rhs = Vector::Zero(n_ + 1);
+    rhs.head(n_) = q0;
+    const Vector sol = M.fullPivLu().solve(rhs);
+    Vector v = sol.head(n_);
+    if (!v.allFinite() || !(v.norm() > 0.0)) return {};
+    v /= v.norm();
+    Fv_.noalias() = J_ * v;
+    Vector w = Fv_ - Fv_.dot(v) * v;
+    if (!(w.norm() > 0.0)) return {};
+    v0_ = v;
+    w_ = w / w.norm();
+    linear_ = true;
+    Vector u(unknownCount());
+    u.head(n_) = x;
+    u.segment(n_, n_) = v;
+    u[2 * n_] = 0.0;
+    for (size_t i = 0; i < k_.size(); ++i) u[2 * n_ + 1 + static_cast<Eigen::Index>(i)] = p[k_[i]];
+    return u;
+}
+
+void HopfEquations::acceptLinear() {
+    // v0 = v / |v|^2 and w orthogonal to v: the accepted point solves both closures exactly,
+    // and w stays in the moving plane span{v, F v}.
+    const double vv = v_.squaredNorm();
+    if (!(vv > 0.0)) return;
+    col_ = Fv_ - (Fv_.dot(v_) / vv) * v_;
+    const double size = col_.norm();
+    if (!(size > 1e-12 * Fv_.norm()) || !(size > 0.0)) return;
+    v0_ = v_ / vv;
+    w_ = col_ / size;
+}
+
+}  // namespace spinscape::core::continuation

@@ -8,6 +8,7 @@
 
 #include "cli/Command.h"
 #include "cli/ContinuationCli.h"
+#include "cli/CurveFromCurve.h"
 #include "cli/RotaryValidColumn.h"
 #include "cli/RunRecord.h"
 #include "cli/StartOptions.h"
@@ -29,16 +30,25 @@ const char* const kHelp =
     "                       [options]\n\n"
     "Continues a fold (LP) or Hopf (HB) point of a saved result (the --special file of\n"
     "`spinscape continue`) in two parameters: the branch's own and NAME, reporting the\n"
-    "codimension-two points on the curve (CP, BT, GH, ZH).\n\n"
-    "  --from FILE.json#SEL   an LP or HB point of a `spinscape continue` result, e.g.\n"
+    "codimension-two points on the curve (CP, BT, GH, ZH). From a BT or ZH of a saved\n"
+    "curve (the --special file of `spinscape curve`) it starts the other curve there, in\n"
+    "the same two parameters: at a fold curve's BT the Hopf curve, on its Hopf side only\n"
+    "(kappa = omega^2 > 0) unless --neutral-saddles.\n\n"
+    "  --from FILE.json#SEL   an LP or HB point of a `spinscape continue` result, or a BT\n"
+    "                         or ZH of a `spinscape curve` result (curve.json#BT1), e.g.\n"
     "                         special.json#LP1, special.json#HB2, special.json#3 (its N-th\n"
     "                         special point), special.json#LP,delta_e=5 (the LP nearest\n"
     "                         delta_e = 5); selectors: docs/pipeline.md. The file's \"run\"\n"
     "                         record names the model (found from any folder)\n"
     "  --point N              the same as FILE.json#N (0-based)\n"
     "  --label LP|HB          the same as FILE.json#LPk with k = --index K + 1 (default K 0)\n"
-    "  --free NAME=LO:HI      the second free parameter and its range (display units)\n"
+    "  --kind fold|hopf       the curve to start: LP gives fold, HB hopf; at a curve's BT or\n"
+    "                         ZH the other curve's kind (the default there)\n"
+    "  --free NAME=LO:HI      the second free parameter and its range (display units); at a\n"
+    "                         curve's BT/ZH: default that curve's, over its recorded range\n"
     "  --first NAME=LO:HI     range of the branch's parameter (default: the range of the run)\n"
+    "  --neutral-saddles      from a BT, also follow the Hopf system's kappa < 0 side\n"
+    "                         (neutral saddles, no Hopf points): the curve runs both ways\n"
     "  --output FILE.csv      one row per curve point (parameters, states, frequency, kappa,\n"
     "                         lyapunov, fold_coefficient, stability)\n"
     "  --special FILE.json    the curve, its special points, options and this run\n"
@@ -47,12 +57,14 @@ const char* const kHelp =
 const char* const kExample =
     "\nExample:\n"
     "  spinscape curve --from special.json#LP1 --free delta_e=-10:10 \\\n"
-    "      --output curve.csv --special curve-special.json\n";
+    "      --output curve.csv --special curve-special.json\n"
+    "  spinscape curve --from curve-special.json#BT1 --kind hopf --output hopf.csv\n";
 
 std::vector<OptionSpec> specs() {
     std::vector<OptionSpec> s = continuationOptionSpecs();
     for (OptionSpec o : std::vector<OptionSpec>{{"from"}, {"point"}, {"label"}, {"index"}, {"free"},
-                                                {"first"}, {"output"}, {"special"}})
+                                                {"first"}, {"output"}, {"special"}, {"kind"},
+                                                {"neutral-saddles", false}})
         s.push_back(o);
     return s;
 }
@@ -127,16 +139,51 @@ int run(const std::vector<std::string>& argv) {
     const ResultStart from = startFromResult("--from", path + "#" + selector, sys, loaded.state,
                                              loaded.parameters, {});
     const std::string where = from.point.describe();
-    if (from.point.label != "LP" && from.point.label != "HB")
-        throw InputError("--from " + where + ": " + (from.point.label.empty() ? "not a special point" : "a " + from.point.label + " point") +
-                         "; curves start at LP or HB (e.g. --from " + path + "#LP1)");
+    const std::string& label = from.point.label;
+    // A BT or ZH of a saved curve starts the other curve there (issue 10 item 7).
+    const std::optional<CurveOfPoint> on_curve =
+        label == "BT" || label == "ZH" ? curveOfSpecialPoint(j, from.point.where) : std::nullopt;
+    if (label != "LP" && label != "HB" && !on_curve)
+        throw InputError("--from " + where + ": " + (label.empty() ? "not a special point" : "a " + label + " point") +
+                         (label == "BT" || label == "ZH" ? " of a branch, not of a curve" : "") +
+                         "; curves start at LP or HB, or at a BT or ZH of a curve (e.g. --from " + path + "#LP1)");
+    if (on_curve) {
+        const nlohmann::json& at = j.at(nlohmann::json::json_pointer(from.point.where));
+        const std::string note = at.value("note", std::string());
+        if (!at.value("converged", false))
+            throw InputError("--from " + where + ": this " + label + " was not located" +
+                             (note.empty() ? "" : " (" + note + ")") + "; the other curve starts only at a located one");
+    }
+    cont::CurveType type = label == "LP" ? cont::CurveType::Fold : cont::CurveType::Hopf;
+    if (on_curve) type = on_curve->type == cont::CurveType::Fold ? cont::CurveType::Hopf : cont::CurveType::Fold;
+    if (auto k = args.value("kind")) {
+        if (*k != "fold" && *k != "hopf") throw InputError("--kind: '" + *k + "' must be fold or hopf");
+        const cont::CurveType asked = *k == "fold" ? cont::CurveType::Fold : cont::CurveType::Hopf;
+        if (!on_curve && asked != type)
+            throw InputError("--kind " + *k + ": an " + label + " point starts a " +
+                             (type == cont::CurveType::Fold ? "fold" : "Hopf") + " curve");
+        type = asked;
+    }
+    const bool hopf_at_bt = type == cont::CurveType::Hopf && label == "BT";
+    if (args.has("neutral-saddles") && !hopf_at_bt)
+        throw InputError("--neutral-saddles: only for a Hopf curve started at a BT (--from CURVE.json#BT1 --kind hopf)");
     cont::SpecialPoint sp;
-    sp.type = from.point.label == "LP" ? cont::SpecialPointType::LP : cont::SpecialPointType::HB;
     sp.state = from.state;
     sp.parameters = from.parameters;
-    const ParameterRange second = parseParameterRange(sys, args.required("free"), "--free");
-    ParameterRange first;
+    // The two parameters: the branch's and --free, or (from a curve) that curve's two, each
+    // with --first / --free, else its recorded range.
+    auto rangeOf = [&](Eigen::Index k, const char* option) {
+        const std::string& name = sys.parameters()[static_cast<std::size_t>(k)].name;
+        if (const auto recorded = recordedRange(j.value("run", nlohmann::json()), name))
+            return parseParameterRange(sys, *recorded, path + ": the recorded range of " + name);
+        return parseParameterRange(sys, name, std::string("--") + option + " (none recorded in " + path + ")", true);
+    };
+    ParameterRange second, first;
+    if (auto f = args.value("free")) second = parseParameterRange(sys, *f, "--free");
+    else if (on_curve) second = rangeOf(on_curve->free_parameters[1], "free");
+    else second = parseParameterRange(sys, args.required("free"), "--free");
     if (auto f = args.value("first")) first = parseParameterRange(sys, *f, "--first");
+    else if (on_curve) first = rangeOf(on_curve->free_parameters[0], "first");
     else if (j.contains("run") && j["run"].contains("free")) {
         const auto& fr = j["run"]["free"];
         std::ostringstream t;
@@ -144,22 +191,30 @@ int run(const std::vector<std::string>& argv) {
         t << fr.at("name").get<std::string>() << '=' << fr.at("min").get<double>() << ':' << fr.at("max").get<double>();
         first = parseParameterRange(sys, t.str(), path + ": /run/free");
     } else throw InputError("--from " + path + ": no /run/free recorded; give --first NAME=LO:HI");
-    if (first.index == second.index) throw InputError("--free: " + second.name + " is the branch's own parameter");
+    if (first.index == second.index)
+        throw InputError("--free: " + second.name + (on_curve ? " is the curve's first parameter" : " is the branch's own parameter"));
 
     cont::CurveProblem problem;
     problem.system = loaded.system;
-    problem.type = sp.type == cont::SpecialPointType::LP ? cont::CurveType::Fold : cont::CurveType::Hopf;
+    problem.type = type;
     problem.free_parameters = {first.index, second.index};
     problem.parameters = sp.parameters;
     problem.start_state = sp.state;
     problem.parameter_min = {first.min, second.min};
     problem.parameter_max = {first.max, second.max};
-    const double start2 = sp.parameters[second.index];
-    if (start2 < second.min || start2 > second.max)
-        throw InputError("--free " + second.name + ": range does not contain the point's value " +
-                         shortNumber(sys.parameters()[static_cast<std::size_t>(second.index)].toDisplay(start2)));
+    for (const ParameterRange* r : {&first, &second}) {
+        const double start = sp.parameters[r->index];
+        if (start < r->min || start > r->max)
+            throw InputError(std::string(r == &first ? "--first " : "--free ") + r->name +
+                             ": range does not contain the point's value " +
+                             shortNumber(sys.parameters()[static_cast<std::size_t>(r->index)].toDisplay(start)));
+    }
     const cont::ContinuationOptions options = continuationOptionsFrom(args);
-    const cont::Curve curve = cont::continueCurveBothDirections(problem, options);
+    // From a BT the Hopf system's forward side is the Hopf curve (kappa grows from 0); its
+    // other side holds neutral saddles, not Hopf points, and is followed only when asked.
+    const cont::Curve curve = hopf_at_bt && !args.has("neutral-saddles")
+                                  ? cont::continueCurve(problem, options, cont::Direction::Forward)
+                                  : cont::continueCurveBothDirections(problem, options);
     if (auto out = args.value("output")) {
         if (const auto r = rotarySet(args, j)) {  // which set is valid where (docs/closed-loop.md)
             std::vector<core::Vector> states;
@@ -189,6 +244,9 @@ int run(const std::vector<std::string>& argv) {
           << shortNumber(v2.toDisplay(c.parameters[second.index])) << (v2.display_unit == "1" ? "" : " " + v2.display_unit);
     }
     o << " (stop: " << cont::toString(curve.stop_backward) << "/" << cont::toString(curve.stop_forward) << ")";
+    if (hopf_at_bt)
+        o << (args.has("neutral-saddles") ? "; from the BT: neutral saddles (kappa < 0) before it, Hopf points after"
+                                          : "; from the BT: its Hopf side (kappa > 0) only");
     std::cout << o.str() << "\n";
     return 0;
 }

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <tuple>
 
+#include "gui/CurveActions.h"
 #include "gui/StudyController.h"
 
 namespace spinscape::app {
@@ -183,12 +184,14 @@ void InspectorDock::refresh() {
             const auto& name = sys.parameters()[static_cast<std::size_t>(v->curve->free_parameters[static_cast<std::size_t>(k)])].name;
             (k == 0 ? branch_first_ : branch_second_)->setText(tr("Branch in %1 from here").arg(QString::fromStdString(name)));
         }
-        // At a BT the engine starts only the fold curve (the Hopf system needs a complex pair).
-        const bool hopf_curve = v->curve->type == cont::CurveType::Hopf;
-        switch_curve_->setEnabled(v->special && (v->special->type == cont::SpecialPointType::ZH ||
-                                                 (v->special->type == cont::SpecialPointType::BT && hopf_curve)));
-        switch_curve_->setText(v->curve->type == cont::CurveType::Fold ? tr("Switch to the Hopf curve here (BT/ZH)")
-                                                                       : tr("Switch to the fold curve here (BT/ZH)"));
+        switch_curve_->setEnabled(startsOtherCurve(*v));
+        // At a BT or ZH the button names the curve it starts ("Hopf curve from this BT").
+        const bool fold_curve = v->curve->type == cont::CurveType::Fold;
+        const auto at = v->special ? cont::label(v->special->type) : std::string_view();
+        switch_curve_->setText(startsOtherCurve(*v)
+                                   ? tr("%1 curve from this %2").arg(fold_curve ? tr("Hopf") : tr("Fold"),
+                                                                     QString::fromUtf8(at.data(), static_cast<qsizetype>(at.size())))
+                                   : tr("Switch to the %1 curve here (BT/ZH)").arg(fold_curve ? tr("Hopf") : tr("fold")));
     }
     const bool lp_or_hb = v->special && (v->special->type == cont::SpecialPointType::LP ||
                                          v->special->type == cont::SpecialPointType::HB) && v->branch;

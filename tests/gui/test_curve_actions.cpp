@@ -7,17 +7,22 @@
 //  - the Bogdanov-Takens normal form x' = y, y' = beta1 + beta2 x + x^2 + s x y (s = -1):
 //    the Hopf curve from the HB of the beta1-branch is beta1 = 0, beta2 < 0 (trace s x = 0 at
 //    x = 0, det = -beta2 > 0) and ends at the BT at the origin; "Switch to the fold curve"
-//    there runs the fold curve, which is beta1 = beta2^2 / 4 (x = -beta2 / 2). The engine's
-//    Hopf system starts only from a complex pair, so the fold curve's BT does not offer the
-//    Hopf curve.
+//    there runs the fold curve, which is beta1 = beta2^2 / 4 (x = -beta2 / 2); the fold
+//    curve's BT offers the Hopf curve back;
+//  - the same model's fold curve from the LP of the beta1-branch (beta2 = -1, at beta1 = 1/4)
+//    has the BT at the origin; "Hopf curve from this BT" runs the Hopf curve's Hopf side, the
+//    analytic beta1 = 0 with kappa = omega^2 = -beta2 > 0.
 #include <gtest/gtest.h>
 
 #include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <cmath>
 
+#include "SpinscapeTestPaths.h"
 #include "WorkstationDriver.h"
 #include "gui/InspectorDock.h"
 
@@ -64,6 +69,20 @@ int followSelected(MainWindow& w, const QString& second, const QString& lo, cons
 }
 
 int lastId(MainWindow& w) { return w.studyController().study().ids().back(); }
+
+// The line edit of the continuation panel's "Advanced" row labelled `label`.
+QLineEdit* advancedField(MainWindow& w, const QString& label) {
+    auto* form = qobject_cast<QFormLayout*>(w.continuationPanel()->advancedBox()->layout());
+    for (int row = 0; form && row < form->rowCount(); ++row) {
+        auto* name = form->itemAt(row, QFormLayout::LabelRole);
+        auto* field = form->itemAt(row, QFormLayout::FieldRole);
+        if (name && field && qobject_cast<QLabel*>(name->widget()) &&
+            qobject_cast<QLabel*>(name->widget())->text() == label)
+            return qobject_cast<QLineEdit*>(field->widget());
+    }
+    ADD_FAILURE() << "no Advanced field " << label.toStdString();
+    return nullptr;
+}
 
 TEST(CurveActions, BranchesFromTheCuspPoint) {
     MainWindow w;
@@ -149,7 +168,7 @@ TEST(CurveActions, FoldCurveFromTheBogdanovTakensPoint) {
     w.selection().set(bt);
     auto* in = w.inspector();
     ASSERT_TRUE(in->switchCurveButton()->isEnabled());
-    EXPECT_TRUE(in->switchCurveButton()->text().contains("fold")) << in->switchCurveButton()->text().toStdString();
+    EXPECT_EQ(in->switchCurveButton()->text().toStdString(), "Fold curve from this BT");
     QTest::mouseClick(in->switchCurveButton(), Qt::LeftButton);
     ASSERT_TRUE(waitIdle(w));
     const int fold = lastId(w);
@@ -163,13 +182,83 @@ TEST(CurveActions, FoldCurveFromTheBogdanovTakensPoint) {
     ASSERT_GE(r.curves[0].points.size(), 10u) << r.summary();
     for (const auto& p : r.curves[0].points)
         EXPECT_NEAR(p.parameters[0], p.parameters[1] * p.parameters[1] / 4, 1e-8) << "beta2 = " << p.parameters[1];
-    // The fold curve's own BT cannot start the Hopf curve in this engine: the button says so
-    // by being disabled.
+    // The fold curve's own BT offers the Hopf curve.
     const PointRef fold_bt = findSpecial(s, fold, true, cont::SpecialPointType::BT);
     if (fold_bt.valid()) {
         w.selection().set(fold_bt);
-        EXPECT_FALSE(in->switchCurveButton()->isEnabled());
+        EXPECT_TRUE(in->switchCurveButton()->isEnabled());
+        EXPECT_EQ(in->switchCurveButton()->text().toStdString(), "Hopf curve from this BT");
     }
+}
+
+TEST(CurveActions, HopfCurveFromTheFoldCurvesBogdanovTakensPoint) {
+    MainWindow w;
+    w.resize(1500, 950);
+    w.show();
+    auto& s = w.studyController().study();
+    ASSERT_TRUE(setUpContinuation(w, "bogdanov_takens", "beta1", "-1", "1"));
+    w.continuationPanel()->discoverBox()->setChecked(false);
+    // Dense curves: ds_max 0.1 under "Advanced" (the default 2 gives the Hopf curve 4 points).
+    w.continuationPanel()->advancedBox()->setChecked(true);
+    typeInto(advancedField(w, "initial step ds"), "0.05");
+    typeInto(w.continuationPanel()->dsMaxEdit(), "0.1");
+    const int branch = runAndWait(w);
+    ASSERT_GT(branch, 0);
+    const PointRef lp = findSpecial(s, branch, false, cont::SpecialPointType::LP);
+    ASSERT_TRUE(lp.valid()) << s.result(branch).summary();
+    w.selection().set(lp);
+    const int fold = followSelected(w, "beta2", "-1.5", "1");
+    ASSERT_GT(fold, 0);
+    ASSERT_EQ(s.result(fold).curves.at(0).type, cont::CurveType::Fold);
+    const PointRef bt = findSpecial(s, fold, true, cont::SpecialPointType::BT);
+    ASSERT_TRUE(bt.valid()) << s.result(fold).summary();
+    const auto bt_point = s.result(fold).curves[static_cast<std::size_t>(bt.branch)].special_points[static_cast<std::size_t>(bt.special)];
+    EXPECT_NEAR(bt_point.parameters[0], 0.0, 1e-6);
+    EXPECT_NEAR(bt_point.parameters[1], 0.0, 1e-6);
+    // Selected by a click on its marker in the branch plot (beta2 across, beta1 up), as a
+    // user would.
+    ASSERT_TRUE(w.branchPlot()->setAxes("beta2", "beta1"));
+    QApplication::processEvents();
+    ASSERT_TRUE(clickPoint(w, bt));
+    QApplication::processEvents();
+    ASSERT_EQ(w.selection().current().special, bt.special) << "the click did not select the BT";
+    auto* in = w.inspector();
+    ASSERT_TRUE(in->switchCurveButton()->isEnabled());
+    EXPECT_EQ(in->switchCurveButton()->text().toStdString(), "Hopf curve from this BT");
+    QTest::mouseClick(in->switchCurveButton(), Qt::LeftButton);
+    ASSERT_TRUE(waitIdle(w));
+    const int hopf = lastId(w);
+    ASSERT_NE(hopf, fold);
+    const auto* c = s.find(hopf);
+    EXPECT_EQ(c->provenance.computation, fold);
+    EXPECT_EQ(c->provenance.special_label, "BT");
+    EXPECT_FALSE(c->curve.both_directions);  // the Hopf side only
+    EXPECT_NE(c->name.find("(Hopf side)"), std::string::npos) << c->name;
+    const auto& r = s.result(hopf);
+    ASSERT_EQ(r.status, study::ResultStatus::Finished) << r.message;
+    ASSERT_EQ(r.curves.size(), 1u);
+    const auto& curve = r.curves[0];
+    EXPECT_EQ(curve.type, cont::CurveType::Hopf);
+    ASSERT_GE(curve.points.size(), 10u) << r.summary() << " (ds_max " << c->options.ds_max << ")";
+    EXPECT_EQ(curve.points.front().kappa, 0.0);  // starts on the BT
+    EXPECT_NEAR(curve.points.back().parameters[1], -1.5, 1e-9);  // to the beta2 bound
+    for (std::size_t i = 0; i < curve.points.size(); ++i) {
+        const auto& p = curve.points[i];
+        EXPECT_NEAR(p.parameters[0], 0.0, 1e-8) << "point " << i;  // beta1 = 0
+        EXPECT_NEAR(p.kappa, -p.parameters[1], 1e-8) << "point " << i;
+        if (i > 0) {
+            EXPECT_GT(p.kappa, 0.0) << "point " << i;
+        }
+    }
+    // A Hopf-curve point picked in the plot: the inspector shows it as a Hopf point.
+    const PointRef mid{hopf, 0, true, static_cast<int>(curve.points.size() / 2), -1};
+    ASSERT_TRUE(clickPoint(w, mid));
+    QApplication::processEvents();
+    EXPECT_EQ(w.selection().current().computation, hopf);
+    bool hopf_point = false;
+    for (auto* l : in->findChildren<QLabel*>()) hopf_point = hopf_point || l->text().contains("<b>Hopf curve</b> point");
+    EXPECT_TRUE(hopf_point);
+    EXPECT_TRUE(w.grab().save(QString::fromUtf8(SPINSCAPE_BINARY_DIR "/hopf-from-fold-bt.png")));
 }
 
 }  // namespace

@@ -28,6 +28,9 @@ namespace {
 // a double zero. A BT located to the default tolerance has |lambda| ~ 1e-5 |F| or less;
 // a Hopf point with omega this small relative to the system's rates is one in all but name.
 constexpr double kDoubleZero = 1e-3;
+// Below this fraction of |F| a singular value or eigenvalue is zero in its own right (a
+// semisimple zero: a state nothing feeds back from), not the BT pair's.
+constexpr double kStructural = 1e-6;
 }  // namespace
 
 Vector HopfEquations::initializeAtBogdanovTakens(const Vector& x, const Vector& p) {
@@ -36,14 +39,24 @@ Vector HopfEquations::initializeAtBogdanovTakens(const Vector& x, const Vector& 
     if (n_ < 2 || !J_.allFinite()) return {};
     Eigen::EigenSolver<Matrix> eig(J_, false);
     if (eig.info() != Eigen::Success) return {};
-    std::vector<double> modulus(static_cast<std::size_t>(n_));
-    for (Eigen::Index i = 0; i < n_; ++i) modulus[static_cast<std::size_t>(i)] = std::abs(eig.eigenvalues()[i]);
-    std::sort(modulus.begin(), modulus.end());
     const double scale = std::max(1.0, J_.cwiseAbs().maxCoeff());
-    if (modulus[1] > kDoubleZero * scale) return {};
-    // A third eigenvalue as small is a degeneracy of higher codimension, not a BT.
-    if (n_ > 2 && modulus[2] <= kDoubleZero * scale) return {};
+    const double small = kDoubleZero * scale;
+    std::vector<double> modulus(static_cast<std::size_t>(n_));
+    for (Eigen::Index i = 0; i < n_; ++i) {
+        const auto mu = eig.eigenvalues()[i];
+        // A pair on the imaginary axis away from 0 is a Hopf point: the standard start.
+        if (std::abs(mu.real()) <= small && mu.imag() > small) return {};
+        modulus[static_cast<std::size_t>(i)] = std::abs(mu);
+    }
+    std::sort(modulus.begin(), modulus.end());
+    if (modulus[1] > small) return {};
+    // A third eigenvalue as small is a degeneracy of higher codimension, not a BT (a slow
+    // mode well apart from the pair is not).
+    if (n_ > 2 && (modulus[2] <= 10.0 * modulus[1] || modulus[2] <= kStructural * scale)) return {};
     Eigen::JacobiSVD<Matrix> svd(J_, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    // One Jordan block (a one-dimensional kernel), not two zero eigenvalues of their own,
+    // such as states that feed back into nothing.
+    if (svd.singularValues()[n_ - 2] <= kStructural * scale) return {};
     const Vector q0 = svd.matrixV().col(n_ - 1);
     const Vector w0 = svd.matrixU().col(n_ - 1);
     // [F w0; q0^T 0][q1; g] = [q0; 0]: regular for a one-dimensional kernel. q1 is then

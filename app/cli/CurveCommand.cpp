@@ -184,13 +184,9 @@ int run(const std::vector<std::string>& argv) {
     else second = parseParameterRange(sys, args.required("free"), "--free");
     if (auto f = args.value("first")) first = parseParameterRange(sys, *f, "--first");
     else if (on_curve) first = rangeOf(on_curve->free_parameters[0], "first");
-    else if (j.contains("run") && j["run"].contains("free")) {
-        const auto& fr = j["run"]["free"];
-        std::ostringstream t;
-        t.precision(17);
-        t << fr.at("name").get<std::string>() << '=' << fr.at("min").get<double>() << ':' << fr.at("max").get<double>();
-        first = parseParameterRange(sys, t.str(), path + ": /run/free");
-    } else throw InputError("--from " + path + ": no /run/free recorded; give --first NAME=LO:HI");
+    else if (const auto recorded = recordedFreeRange(j.value("run", nlohmann::json())))
+        first = parseParameterRange(sys, *recorded, path + ": /run/free");
+    else throw InputError("--from " + path + ": no /run/free recorded; give --first NAME=LO:HI");
     if (first.index == second.index)
         throw InputError("--free: " + second.name + (on_curve ? " is the curve's first parameter" : " is the branch's own parameter"));
 

@@ -42,6 +42,18 @@ std::optional<CurveOfPoint> curveOfSpecialPoint(const json& file, const std::str
     return std::nullopt;
 }
 
+std::optional<std::string> recordedFreeRange(const json& run) {
+    if (!run.is_object() || !run.contains("free") || !run["free"].is_object()) return std::nullopt;
+    const json& fr = run["free"];
+    if (!fr.contains("name") || !fr["name"].is_string() || !fr.contains("min") || !fr["min"].is_number() ||
+        !fr.contains("max") || !fr["max"].is_number())
+        return std::nullopt;
+    std::ostringstream t;
+    t.precision(17);
+    t << fr["name"].get<std::string>() << '=' << fr["min"].get<double>() << ':' << fr["max"].get<double>();
+    return t.str();
+}
+
 std::optional<std::string> recordedRange(const json& run, const std::string& name) {
     if (!run.is_object()) return std::nullopt;
     const json args = run.value("args", json::array());
@@ -58,14 +70,10 @@ std::optional<std::string> recordedRange(const json& run, const std::string& nam
     std::ifstream in(from);
     if (!in) return std::nullopt;
     const json source = json::parse(in, nullptr, false);
-    if (source.is_discarded() || !source.contains("run") || !source["run"].contains("free")) return std::nullopt;
-    const json& fr = source["run"]["free"];
-    if (!fr.is_object() || fr.value("name", std::string()) != name || !fr.contains("min") || !fr.contains("max"))
-        return std::nullopt;
-    std::ostringstream t;
-    t.precision(17);
-    t << name << '=' << fr["min"].get<double>() << ':' << fr["max"].get<double>();
-    return t.str();
+    if (source.is_discarded()) return std::nullopt;
+    const auto range = recordedFreeRange(source.value("run", json()));
+    if (!range || range->rfind(name + "=", 0) != 0) return std::nullopt;
+    return range;
 }
 
 }  // namespace spinscape::app

@@ -25,6 +25,10 @@ struct CurveOfPoint {
 /// when the point lies on a branch or `where` names no special point.
 std::optional<CurveOfPoint> curveOfSpecialPoint(const nlohmann::json& file, const std::string& where);
 
+/// The /run/free record of a `continue` result as NAME=LO:HI (display units); nullopt
+/// when the run records none.
+std::optional<std::string> recordedFreeRange(const nlohmann::json& run);
+
 /// The range NAME=LO:HI a saved run gave `name` (display units, as typed): its `--free` or
 /// `--first` argument naming it, else the /run/free of the file its --from came from (the
 /// branch a curve started on); nullopt when neither records one.

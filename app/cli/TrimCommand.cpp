@@ -1,12 +1,12 @@
 // spinscape trim: a flight condition or a general equilibrium, as JSON.
 
-#include <cmath>
 #include <iostream>
 
 #include "cli/Command.h"
 #include "cli/ModelOptions.h"
 #include "cli/RunRecord.h"
 #include "cli/StartOptions.h"
+#include "cli/TrimResultJson.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/WorkLimit.h"
 #include "spinscape/core/io/AtomicFile.h"
@@ -16,21 +16,6 @@ namespace spinscape::app {
 namespace {
 
 using core::InputError;
-
-nlohmann::json resultJson(const core::DynamicalSystem& s, const core::TrimResult& r) {
-    core::Vector f(s.stateCount()), y(static_cast<Eigen::Index>(s.outputs().size()));
-    s.evaluate(r.x, r.p, f);
-    s.evaluateOutputs(r.x, r.p, y);
-    nlohmann::json eig = nlohmann::json::array();
-    for (const auto& e : r.eigenvalues) eig.push_back({e.real(), e.imag()});
-    auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-    return {{"status", core::toString(r.status)}, {"reason", r.reason},
-            {"residual_norm", finite(r.residual_norm)}, {"condition_number", finite(r.condition_number)},
-            {"iterations", r.iterations}, {"stable", r.stable},
-            {"state", namedValues(s.states(), r.x)}, {"parameters", namedValues(s.parameters(), r.p)},
-            {"outputs", namedValues(s.outputs(), y)}, {"f", namedRates(s.states(), f)},
-            {"eigenvalues[1/s]", eig}, {"warnings", r.warnings}};
-}
 
 core::TrimSpec specFrom(const Arguments& a, const ModelSelection& m) {
     core::TrimSpec spec = trimSpecFrom(a, *m.system, m.state, m.wasAssigned("V"), "equilibrium");
@@ -72,7 +57,7 @@ int runTrim(const std::vector<std::string>& args) {
         const auto found = core::multiStartEquilibria(*m.system, m.parameters, o);
         j["equilibria"] = nlohmann::json::array();
         for (const auto& f : found) {
-            nlohmann::json e = resultJson(*m.system, f.result);
+            nlohmann::json e = trimResultJson(*m.system, f.result);
             e["hits"] = f.hits;
             e["has_mirror_image"] = f.has_mirror;
             j["equilibria"].push_back(e);
@@ -80,7 +65,7 @@ int runTrim(const std::vector<std::string>& args) {
         std::cerr << "spinscape trim: " << found.size() << " distinct equilibria from " << o.starts << " starts\n";
     } else {
         const core::TrimResult r = core::trim(*m.system, m.state, m.parameters, spec);
-        j["result"] = resultJson(*m.system, r);
+        j["result"] = trimResultJson(*m.system, r);
         if (!r.converged()) {
             std::cerr << "spinscape trim: " << core::toString(r.status) << ": " << r.reason << "\n";
             status = 1;

@@ -9,6 +9,7 @@
 #include "spinscape/core/analysis/BranchDiscovery.h"
 #include "spinscape/core/analysis/CatastropheMap.h"
 #include "spinscape/core/continuation/Continuation.h"
+#include "spinscape/core/control/ClosedLoopSystem.h"
 #include "spinscape/core/continuation/ContinuationIterator.h"
 #include "spinscape/core/continuation/CurveIterator.h"
 #include "spinscape/core/cycles/CycleIterator.h"
@@ -139,7 +140,9 @@ void runCurve(const Computation& c, const RunControl& control, Result& result) {
 
 void runSimulation(const Computation& c, const RunControl& control, Result& result) {
     const SimulationSpec& spec = c.simulation;
-    const ModelContext ctx = modelContext(*c.system, c.model.name);
+    // A control law's limits are hard in a run, as in `spinscape simulate`.
+    const std::shared_ptr<const DynamicalSystem> system = forSimulation(c.system);
+    const ModelContext ctx = modelContext(*system, c.model.name);
     SimulationOptions options;
     options.duration = spec.duration_s;
     options.integrator = spec.integrator;
@@ -147,7 +150,7 @@ void runSimulation(const Computation& c, const RunControl& control, Result& resu
     options.inertia = ctx.inertia;
     options.cancel = control.cancel;
     options.validate();
-    const ControlledSystem rhs(*c.system, spec.parameters, spec.schedule, ctx.reference_speed_mps);
+    const ControlledSystem rhs(*system, spec.parameters, spec.schedule, ctx.reference_speed_mps);
     result.simulation = Simulator(rhs, options).run(spec.initial_state);
     if (result.simulation->end_reason == EndReason::Cancelled) result.status = ResultStatus::Cancelled;
     result.message = toString(result.simulation->end_reason) + ": " + result.simulation->end_message;
@@ -161,7 +164,8 @@ void runBasinComputation(const Computation& c, const RunControl& control, Result
         done = d;
         total = t;
     };
-    result.basin = runBasin(*c.system, c.basin, c.basin_threads, progress, control.cancel);
+    // Hard control-law limits in the runs, as in `spinscape basin` and simulations.
+    result.basin = runBasin(*forSimulation(c.system), c.basin, c.basin_threads, progress, control.cancel);
     result.progress = total ? static_cast<double>(done) / static_cast<double>(total) : 0.0;
     if (result.basin->cancelled) result.status = ResultStatus::Cancelled;
 }

@@ -79,6 +79,10 @@ cont::ContinuationOptions commandLineDefaults() {
 // The four computations as the panels make them, the window's own results of them, the
 // command lines' files and the first `spinscape run` over the study.
 struct Shared {
+    ~Shared() {
+        std::error_code ec;
+        if (!root.empty()) fs::remove_all(root, ec);
+    }
     fs::path root;
     study::Study study;
     std::map<int, study::Result> window;  // runComputation in this process, as the GUI worker
@@ -97,8 +101,8 @@ study::StudyFile queuedStudy(const study::Study& s, const std::vector<int>& ids)
     return file;
 }
 
-Shared buildShared() {
-    Shared s;
+// Fills `s` (in place: its destructor removes the folder, so it is never copied).
+void buildShared(Shared& s) {
     s.root = fs::temp_directory_path() / ("spinscape-run-computations-" + std::to_string(getpid()));
     fs::remove_all(s.root);
     fs::create_directories(s.root / "cli");
@@ -121,7 +125,7 @@ Shared buildShared() {
         const auto r = spinscape::core::analysis::equilibriumFrom(*sys, x, p);
         if (!r.converged) {
             s.error = "no trivial equilibrium";
-            return s;
+            return;
         }
         x = r.state;
     }
@@ -142,7 +146,7 @@ Shared buildShared() {
         if (branch.special_points[k].type == cont::SpecialPointType::LP) s.lp = static_cast<int>(k);
     if (s.lp < 0) {
         s.error = "the branch has no LP";
-        return s;
+        return;
     }
 
     // 2: the fold curve from that LP in (delta_a, delta_e), delta_e over [-10, 13] deg (the
@@ -181,7 +185,7 @@ Shared buildShared() {
     s.study.setResult(id3, s.window[id3]);
     if (!s.window[id3].trim || !s.window[id3].trim->converged()) {
         s.error = "the trim did not converge";
-        return s;
+        return;
     }
 
     // 4: a simulation from that trim ("Simulate from here" on its one-point branch) with
@@ -230,17 +234,18 @@ Shared buildShared() {
         const auto r = runProcess(command);
         if (r.exit_code != 0) {
             s.error = command[1] + ": " + r.err;
-            return s;
+            return;
         }
     }
     s.run =
         runProcess({exe, "run", (s.root / "study.json").string(), "--output-dir",
                     (s.root / "out1").string(), "--save-study", (s.root / "saved.json").string()});
-    return s;
 }
 
 const Shared& shared() {
-    static const Shared s = buildShared();
+    static Shared s;
+    static const bool built = (buildShared(s), true);
+    (void)built;
     return s;
 }
 
@@ -415,4 +420,55 @@ TEST(RunComputations, ACurveFollowsItsRecomputedParent) {
     const auto& sp = s.window.at(1).branches[0].special_points[static_cast<std::size_t>(s.lp)];
     EXPECT_EQ(saved.computations[0].computation.curve.problem.start_state, sp.state);
     EXPECT_TRUE(study::isRestorable(saved.computations[0]));
+}
+
+TEST(RunComputations, AMapWritesTheCountsOfMapCounts) {
+    const Shared& s = shared();
+    ASSERT_TRUE(s.error.empty()) << s.error;
+    // The Map panel's computation (counts only) over (delta_a, delta_e), 9 x 7 nodes.
+    study::Study st;
+    const auto sys = st.model({"alflex", ""});
+    const auto& P = sys->parameters();
+    const auto ka = *sys->parameterIndex("delta_a"), ke = *sys->parameterIndex("delta_e");
+    study::Computation c;
+    c.kind = study::ComputationKind::Map;
+    c.name = "map over (delta_a, delta_e)";
+    c.model = {"alflex", ""};
+    c.system = sys;
+    auto& g = c.map.counts;
+    g.parameter1 = ka;
+    g.parameter2 = ke;
+    g.parameter1_min = P[static_cast<std::size_t>(ka)].fromDisplay(-20);
+    g.parameter1_max = P[static_cast<std::size_t>(ka)].fromDisplay(20);
+    g.parameter2_min = P[static_cast<std::size_t>(ke)].fromDisplay(-7);
+    g.parameter2_max = P[static_cast<std::size_t>(ke)].fromDisplay(13);
+    g.steps1 = 9;
+    g.steps2 = 7;
+    g.parameters = sys->defaultParameters();
+    g.parameters[ke] = P[static_cast<std::size_t>(ke)].fromDisplay(7);
+    g.discovery.random_starts = 16;  // the Map panel's and `map`'s default
+    g.discovery.deflation_start_limit = 4;
+    c.map.curves = false;
+    const int id = st.add(c);
+    study::writeStudyFile(queuedStudy(st, {id}), s.root / "map.json", s.root);
+    auto r = runProcess({SPINSCAPE_EXE, "run", (s.root / "map.json").string(), "--output-dir",
+                         (s.root / "map").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    r = runProcess({SPINSCAPE_EXE, "map",
+                    "--model",     "alflex",
+                    "--set",       "delta_e=7",
+                    "--free",      "delta_a=-20:20",
+                    "--over",      "delta_e=-7:13",
+                    "--steps",     "1",
+                    "--lift",      "p",
+                    "--grid",      "9x7",
+                    "--output",    (s.root / "cli" / "map.json").string(),
+                    "--counts",    (s.root / "cli" / "counts.csv").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string counts = readAll(s.root / "map" / "c1-counts.csv");
+    EXPECT_EQ(counts, readAll(s.root / "cli" / "counts.csv"));
+    EXPECT_EQ(csvCells(counts).size(), 1u + 9u * 7u);
+    // Regions of the same grid, as `map --counts` labels them.
+    EXPECT_EQ(readJson(s.root / "map" / "c1-map.json")["catastrophe_map"]["regions"],
+              readJson(s.root / "cli" / "map.json")["catastrophe_map"]["regions"]);
 }

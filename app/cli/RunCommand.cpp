@@ -41,11 +41,13 @@ Options:
   --no-figures         skip the figures
   --format LIST        plot figures in these formats, e.g. png,svg,pdf (a figure's own
                        "format" wins; 3-D figures are PNG only)
-  --recompute          compute every run, even where the study holds a fresh result
+  --recompute          compute every run and computation, even where the study holds a
+                       fresh result
   --save-study FILE    write the study with every result embedded (version 2) to FILE
 
-Exit status: 0 when every run, computation and figure succeeded, 1 when some failed (each failure is
-reported on stderr, the others still run), 2 for a bad session file or option.
+Exit status: 0 when every run, computation and figure succeeded, 1 when some failed
+(each failure is reported on stderr, the others still run), 2 for a bad session file or
+option.
 )";
 
 int runSession(const std::vector<std::string>& args) {

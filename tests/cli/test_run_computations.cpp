@@ -5,7 +5,8 @@
 // `run` writes equal what `continue`, `curve`, `trim` and `simulate` write for the same
 // inputs; the results it embeds equal the window's in-process results; a second run
 // restores them byte for byte; --only takes computation ids; a failure is reported and the
-// others still run; a curve whose parent is recomputed takes its start from it again.
+// others still run; a curve whose parent is recomputed takes its start from it again. A
+// map (counts) and a limit-cycle family are checked against `map --counts` and `cycles`.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -22,6 +23,7 @@
 #include "SpinscapeTestPaths.h"
 #include "spinscape/core/analysis/Discovery.h"
 #include "spinscape/core/analysis/EquilibriumSolver.h"
+#include "spinscape/core/cycles/CycleProblem.h"
 #include "spinscape/core/study/ComputationRunner.h"
 #include "spinscape/core/study/Study.h"
 #include "spinscape/core/study/StudyFile.h"
@@ -471,4 +473,47 @@ TEST(RunComputations, AMapWritesTheCountsOfMapCounts) {
     // Regions of the same grid, as `map --counts` labels them.
     EXPECT_EQ(readJson(s.root / "map" / "c1-map.json")["catastrophe_map"]["regions"],
               readJson(s.root / "cli" / "map.json")["catastrophe_map"]["regions"]);
+}
+
+TEST(RunComputations, LimitCyclesFromAHopfPointAsTheCyclesCommand) {
+    const Shared& s = shared();
+    ASSERT_TRUE(s.error.empty()) << s.error;
+    // The Cycles dock's "Continue limit cycle" from HB 1 of the branch (CycleDock.cpp), with
+    // the default options, which are also those of `cycles` without options.
+    study::Study st;
+    study::Computation branch = *s.study.find(1);
+    branch.id = -1;
+    const int id1 = st.add(branch);
+    const study::Result& r1 = s.window.at(1);
+    const cont::Branch& b = r1.branches.at(0);
+    int hb = -1;
+    for (std::size_t k = 0; k < b.special_points.size() && hb < 0; ++k)
+        if (b.special_points[k].type == cont::SpecialPointType::HB) hb = static_cast<int>(k);
+    ASSERT_GE(hb, 0);
+    const cont::SpecialPoint& sp = b.special_points[static_cast<std::size_t>(hb)];
+    study::Computation c;
+    c.kind = study::ComputationKind::Cycles;
+    c.name = "limit cycles in delta_a";
+    c.model = branch.model;
+    c.system = branch.system;
+    c.options = branch.options;
+    c.cycles.problem = {branch.system, b.free_parameter, sp.parameters, b.parameter_min,
+                        b.parameter_max};
+    c.cycles.start = spinscape::core::cycles::startAtHopf(
+        c.cycles.problem, c.cycles.options, sp.state, sp.parameters[b.free_parameter]);
+    c.provenance = {id1, 0, static_cast<int>(sp.bracket_indices[0]), hb, "HB"};
+    const int id2 = st.add(c);
+    study::writeStudyFile(queuedStudy(st, {id1, id2}), s.root / "cycles.json", s.root);
+    auto r = runProcess({SPINSCAPE_EXE, "run", (s.root / "cycles.json").string(), "--output-dir",
+                         (s.root / "cycles").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    const fs::path cli = s.root / "cli";
+    r = runProcess({SPINSCAPE_EXE, "cycles", "--from", (cli / "special.json#HB1").string(),
+                    "--output", (cli / "cycles.csv").string(), "--special",
+                    (cli / "cycles.json").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(readAll(s.root / "cycles" / "c2-cycles.csv"), readAll(cli / "cycles.csv"));
+    EXPECT_GT(csvCells(readAll(cli / "cycles.csv")).size(), 10u);
+    EXPECT_EQ(withoutRun(readJson(s.root / "cycles" / "c2-cycles.json")),
+              withoutRun(readJson(cli / "cycles.json")));
 }

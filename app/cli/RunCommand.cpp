@@ -113,6 +113,12 @@ int runSession(const std::vector<std::string>& args) {
         batch.only = only_computation;
         failures += executeComputations(study, output_dir, batch);
     }
+    // An entry that could not be read (its warning is above) was not executed: a failure.
+    if (only.empty() && !study.unreadable_computations.empty()) {
+        failures += static_cast<int>(study.unreadable_computations.size());
+        std::cerr << "[computations] " << study.unreadable_computations.size()
+                  << " could not be read (see the warnings above) and were not run\n";
+    }
     if (!a.has("no-figures") && !a.has("only")) {
         for (const auto& figure : session.figures) {
             try {

@@ -517,3 +517,20 @@ TEST(RunComputations, LimitCyclesFromAHopfPointAsTheCyclesCommand) {
     EXPECT_EQ(withoutRun(readJson(s.root / "cycles" / "c2-cycles.json")),
               withoutRun(readJson(cli / "cycles.json")));
 }
+
+TEST(RunComputations, AnUnreadableComputationIsAFailureAndTheOthersRun) {
+    const Shared& s = shared();
+    ASSERT_TRUE(s.error.empty()) << s.error;
+    json j = readJson(s.root / "study.json");
+    j["computations"][1]["model"]["name"] = "no-such-model";  // the curve
+    std::ofstream(s.root / "unreadable.json") << j.dump(1);
+    const auto r = runProcess({SPINSCAPE_EXE, "run", (s.root / "unreadable.json").string(),
+                               "--output-dir", (s.root / "unreadable").string()});
+    EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+    EXPECT_NE(r.err.find("/computations/1/model"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("[computations] 1 could not be read"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(s.root / "unreadable" / "c2-curve.csv"));
+    EXPECT_EQ(readAll(s.root / "unreadable" / "c1-branches.csv"),
+              readAll(s.root / "cli" / "branches.csv"));
+    EXPECT_TRUE(fs::exists(s.root / "unreadable" / "c4-history.csv"));
+}

@@ -12,6 +12,7 @@
 #include <unistd.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -81,9 +82,9 @@ cont::ContinuationOptions commandLineDefaults() {
 // The four computations as the panels make them, the window's own results of them, the
 // command lines' files and the first `spinscape run` over the study.
 struct Shared {
-    ~Shared() {
+    ~Shared() {  // SPINSCAPE_KEEP_TEST_FILES=1 keeps the folder to look at
         std::error_code ec;
-        if (!root.empty()) fs::remove_all(root, ec);
+        if (!root.empty() && !std::getenv("SPINSCAPE_KEEP_TEST_FILES")) fs::remove_all(root, ec);
     }
     fs::path root;
     study::Study study;

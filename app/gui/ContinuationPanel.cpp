@@ -31,14 +31,6 @@ namespace {
 
 QString number(double v) { return QString::number(v, 'g', 10); }
 
-double parseNumber(const QLineEdit* edit, const QString& field) {
-    bool ok = false;
-    const double v = edit->text().trimmed().toDouble(&ok);
-    if (!ok || !std::isfinite(v))
-        throw InputError(field.toStdString() + ": '" + edit->text().toStdString() + "' is not a number");
-    return v;
-}
-
 }  // namespace
 
 ContinuationPanel::ContinuationPanel(StudyController& controller, Selection& selection, QWidget* parent)
@@ -80,24 +72,19 @@ ContinuationPanel::ContinuationPanel(StudyController& controller, Selection& sel
     method_->addItem(QStringLiteral("pseudo-arclength"));
     method_->addItem(QStringLiteral("kubicek"));
     scaling_->addItems({QStringLiteral("internal"), QStringLiteral("display")});
-    // The command line's defaults (continuationOptionsFrom): display scaling, ds 0.5, ds_max
-    // 2; with internal scaling ds 0.01, ds_max 0.05. Same defaults, same branch.
-    const cont::ContinuationOptions defaults;
+    // The step fields start at the command line's defaults, read from its own
+    // continuationOptionsFrom (one place): display scaling ds 0.5, ds_max 2; internal ds
+    // 0.01, ds_max 0.05. Same inputs, same branch as `spinscape continue`.
     scaling_->setCurrentIndex(1);
-    ds_->setText(QStringLiteral("0.5"));
-    ds_max_->setText(QStringLiteral("2"));
-    connect(scaling_, &QComboBox::currentIndexChanged, this, [this](int i) {
-        ds_->setText(i == 0 ? QStringLiteral("0.01") : QStringLiteral("0.5"));
-        ds_max_->setText(i == 0 ? QStringLiteral("0.05") : QStringLiteral("2"));
-    });
-    max_steps_->setText(QString::number(defaults.max_steps));
-    tolerance_->setText(number(defaults.newton_tolerance));
+    fillStepDefaults();
+    connect(scaling_, &QComboBox::currentIndexChanged, this, &ContinuationPanel::fillStepDefaults);
     adv->addRow(tr("method"), method_);
     adv->addRow(tr("arclength scaling"), scaling_);
-    adv->addRow(tr("initial step ds"), ds_);
-    adv->addRow(tr("largest step ds_max"), ds_max_);
-    adv->addRow(tr("max steps per direction"), max_steps_);
-    adv->addRow(tr("Newton tolerance"), tolerance_);
+    // Labelled with the CLI's option names: a refused value is reported by that name.
+    adv->addRow(tr("initial step --ds"), ds_);
+    adv->addRow(tr("largest step --ds-max"), ds_max_);
+    adv->addRow(tr("--max-steps per direction"), max_steps_);
+    adv->addRow(tr("Newton --tolerance"), tolerance_);
     advanced_->setCheckable(true);
     advanced_->setChecked(false);  // collapsed: the defaults suit the shipped models
     connect(advanced_, &QGroupBox::toggled, this, [this](bool on) {
@@ -258,16 +245,39 @@ void ContinuationPanel::startFrom(const PointRef& ref) {
     emit message(tr("Continuation panel: start at the selected point; choose the free parameter and Run"));
 }
 
+namespace {
+
+// The panel's options as `spinscape continue` arguments: --scaling, --method and each step
+// field that differs from the CLI's default (a default is not "given", so it yields to a
+// given bound there, e.g. ds lowered to a smaller ds_max).
+cont::ContinuationOptions cliOptions(const std::vector<std::string>& argv) {
+    return continuationOptionsFrom(Arguments(argv, continuationOptionSpecs(), "continuation panel"));
+}
+
+}  // namespace
+
+// A field the user changed keeps its value; the others follow the scaling's defaults.
+void ContinuationPanel::fillStepDefaults() {
+    const cont::ContinuationOptions o = cliOptions({"--scaling", scaling_->currentText().toStdString()});
+    const std::array<QString, 4> defaults{number(o.ds), number(o.ds_max), QString::number(o.max_steps),
+                                          number(o.newton_tolerance)};
+    const std::array<QLineEdit*, 4> edits{ds_, ds_max_, max_steps_, tolerance_};
+    for (std::size_t i = 0; i < edits.size(); ++i)
+        if (edits[i]->text().trimmed().isEmpty() || edits[i]->text().trimmed() == step_defaults_[i])
+            edits[i]->setText(defaults[i]);
+    step_defaults_ = defaults;
+}
+
 cont::ContinuationOptions ContinuationPanel::advancedOptions() const {
-    cont::ContinuationOptions o;
-    o.method = cont::parseContinuationMethod(method_->currentText().toStdString(), "method");
-    o.scaling = cont::parseScalingMode(scaling_->currentText().toStdString(), "scaling");
-    o.ds = parseNumber(ds_, tr("initial step ds"));
-    o.ds_max = parseNumber(ds_max_, tr("largest step ds_max"));
-    o.max_steps = static_cast<int>(parseNumber(max_steps_, tr("max steps")));
-    o.newton_tolerance = parseNumber(tolerance_, tr("Newton tolerance"));
-    o.validate();
-    return o;
+    std::vector<std::string> argv{"--scaling", scaling_->currentText().toStdString(), "--method",
+                                  method_->currentText().toStdString()};
+    const std::pair<const QLineEdit*, const char*> fields[] = {
+        {ds_, "--ds"}, {ds_max_, "--ds-max"}, {max_steps_, "--max-steps"}, {tolerance_, "--tolerance"}};
+    for (std::size_t i = 0; i < std::size(fields); ++i) {
+        const QString text = fields[i].first->text().trimmed();
+        if (text != step_defaults_[i]) argv.insert(argv.end(), {fields[i].second, text.toStdString()});
+    }
+    return cliOptions(argv);
 }
 
 study::Computation ContinuationPanel::computation() const {

@@ -8,6 +8,7 @@
 // fixed value of the last run and pressing Enter recomputes that run.
 
 #include <QWidget>
+#include <array>
 #include <optional>
 
 #include "gui/Selection.h"
@@ -66,6 +67,8 @@ private:
     void onFixedEdited(QTableWidgetItem* item);
     void run();
     core::continuation::ContinuationOptions advancedOptions() const;
+    /// The step fields at the command line's defaults for the chosen scaling.
+    void fillStepDefaults();
 
     StudyController& controller_;
     Selection& selection_;
@@ -96,6 +99,7 @@ private:
     core::Vector state_;       ///< default state (internal)
     std::optional<PointRef> start_point_;
     core::Vector start_state_;
+    std::array<QString, 4> step_defaults_;  ///< ds, ds_max, max steps, tolerance as filled
     int last_run_ = -1;
     bool filling_ = false;  ///< guards table edits made by the panel itself
 };

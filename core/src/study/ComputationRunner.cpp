@@ -1,6 +1,7 @@
 #include "spinscape/core/study/ComputationRunner.h"
 
 #include "MapComputation.h"
+#include "SurfaceComputation.h"
 
 #include <chrono>
 #include <exception>
@@ -166,27 +167,6 @@ void runBasinComputation(const Computation& c, const RunControl& control, Result
     if (result.basin->cancelled) result.status = ResultStatus::Cancelled;
 }
 
-void runSurface(const Computation& c, const RunControl& control, Result& result) {
-    std::size_t rows_done = 0;
-    auto progress = [&](std::size_t done, std::size_t) {
-        rows_done = done;
-        return !cancelled(control);
-    };
-    result.surface = analysis::buildEquilibriumSurface(c.system, c.surface, progress);
-    if (cancelled(control) && rows_done < c.surface.parameter2_values.size()) result.status = ResultStatus::Cancelled;
-    if (!c.surface_counts || result.status == ResultStatus::Cancelled) return;
-    // Row by row as the CLI's chunks do, so the counts equal `map --counts`; cancel between rows.
-    analysis::CountGrid grid = analysis::emptyCountGrid(*c.surface_counts);
-    for (int j = 0; j < c.surface_counts->steps2; ++j) {
-        if (cancelled(control)) {
-            result.status = ResultStatus::Cancelled;
-            break;
-        }
-        grid.newton_solves += analysis::countEquilibriaRow(*c.system, *c.surface_counts, j, grid);
-    }
-    result.counts = std::move(grid);
-}
-
 // A cycle family by its iterator (the cancel flag is seen between orbits), streamed as
 // partial results; with switch_at_period_doubling the doubled family at the first located
 // PD follows (as the CLI's --switch-pd).
@@ -270,7 +250,7 @@ Result runComputation(const Computation& computation, const RunControl& control)
             case ComputationKind::Curve: runCurve(computation, control, result); break;
             case ComputationKind::Simulation: runSimulation(computation, control, result); break;
             case ComputationKind::Basin: runBasinComputation(computation, control, result); break;
-            case ComputationKind::Surface: runSurface(computation, control, result); break;
+            case ComputationKind::Surface: runSurfaceComputation(computation, control, result); break;
             case ComputationKind::Cycles: runCycles(computation, control, result); break;
             case ComputationKind::Trim: runTrimComputation(computation, result); break;
             case ComputationKind::Map: runMapComputation(computation, control, result); break;

@@ -48,7 +48,6 @@ render::Attitude attitudeAtSample(const core::SimulationResult& run, std::size_t
 ModelMesh meshForModel(const std::string& model) {
     ModelMesh m;
     m.mesh = render::loadAircraftMesh(render::findAircraftMesh(model)).mesh;
-    m.camera_scale = std::clamp(m.mesh.bounds().diagonal() / 20.0, 0.2, 5.0);
     return m;
 }
 

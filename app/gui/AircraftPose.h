@@ -23,12 +23,10 @@ render::Attitude attitudeOfState(const core::DynamicalSystem& system, const core
 render::Attitude attitudeAtSample(const core::SimulationResult& run, std::size_t i);
 
 /// The 3-D view's aircraft for a model: the model's own mesh (its "mesh", as the playback
-/// finds it; the generic fighter where it names none) and the camera scale for it: the
-/// preset distances were chosen for the 20 m fighter, so they scale with the mesh's size
-/// (the 6 m ALFLEX is ~2.5x smaller), the same rule as the playback's camera.
+/// finds it; the generic fighter where it names none). The camera is fitted to it at its
+/// attitude (gui/AircraftFraming.h).
 struct ModelMesh {
     render::TriangleMesh mesh;
-    double camera_scale = 1.0;
 };
 /// Throws core::InputError when the mesh file is unreadable.
 ModelMesh meshForModel(const std::string& model);

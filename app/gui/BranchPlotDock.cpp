@@ -7,6 +7,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <qcustomplot.h>
 #include <set>
@@ -73,6 +74,14 @@ BranchPlotDock::BranchPlotDock(StudyController& controller, Selection& selection
             redraw(true);
         });
     connect(panel_, &widgets::PlotPanel::pointPicked, this, &BranchPlotDock::onPicked);
+    connect(panel_->plot(), &QCustomPlot::mousePress, this, [this](QMouseEvent* e) {
+        if (e->button() == Qt::RightButton) right_press_ = e->position();
+    });
+    connect(panel_->plot(), &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
+        const QPointF p = e->position();
+        if (e->button() == Qt::RightButton && std::hypot(p.x() - right_press_.x(), p.y() - right_press_.y()) <= 4.0)
+            onRightClick(p);
+    });
     connect(&selection_, &Selection::changed, this, &BranchPlotDock::updateHighlight);
     connect(&controller_, &StudyController::computationRemoved, this, [this] { redraw(false); });
     connect(&controller_, &StudyController::resultChanged, this, [this](int id) {
@@ -299,6 +308,17 @@ std::optional<QPointF> BranchPlotDock::plotPosition(const PointRef& ref) const {
 }
 
 void BranchPlotDock::updateHighlight() { panel_->setHighlight(plotPosition(selection_.current())); }
+
+// The nearest point within the pick radius is selected as by a left-click; then the menu of
+// that point (none for a cycle family's orbit, or far from every point).
+void BranchPlotDock::onRightClick(const QPointF& pixel) {
+    const auto pick = panel_->pickAt(pixel);
+    if (!pick || pick->tag < 0 || pick->tag >= static_cast<int>(targets_.size()) ||
+        targets_[static_cast<std::size_t>(pick->tag)].cycle)
+        return;
+    onPicked(pick->tag, pick->id);
+    emit pointMenuRequested(panel_->plot()->mapToGlobal(pixel.toPoint()));
+}
 
 void BranchPlotDock::onPicked(int tag, int id) {
     if (tag < 0 || tag >= static_cast<int>(targets_.size())) return;

@@ -40,6 +40,9 @@ public:
 signals:
     /// An orbit of a limit-cycle family was clicked (its line or an LPC/PD/NS marker).
     void orbitPicked(int computation, int family, int orbit);
+    /// A right-click selected the branch or curve point nearest to it (as a left-click
+    /// does): open the point's context menu at this global position (gui/PointMenu.h).
+    void pointMenuRequested(const QPoint& global_pos);
 
 private:
     struct Target {
@@ -62,6 +65,7 @@ private:
                           std::set<core::cycles::CycleEventType>& types);
     void updateHighlight();
     void onPicked(int tag, int id);
+    void onRightClick(const QPointF& pixel);
 
     StudyController& controller_;
     Selection& selection_;
@@ -72,6 +76,7 @@ private:
     std::shared_ptr<const core::DynamicalSystem> system_;
     std::vector<Target> targets_;
     QTimer* partial_redraw_;  ///< coalesces redraws of partial results
+    QPointF right_press_;  ///< where the right button went down (a click, not a drag)
     bool user_moved_ = false;
     bool axes_chosen_ = false;  ///< by the user (or setAxes): no longer follow the free parameter  ///< zoomed or panned since the last reset
 };

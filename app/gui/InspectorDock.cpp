@@ -76,7 +76,9 @@ InspectorDock::InspectorDock(StudyController& controller, Selection& selection, 
       cycle_button_(new QPushButton(tr("Continue limit cycle"), this)),
       branch_first_(new QPushButton(tr("Branch in parameter 1"), this)),
       branch_second_(new QPushButton(tr("Branch in parameter 2"), this)),
-      switch_curve_(new QPushButton(tr("Switch curve (BT/ZH)"), this)) {
+      switch_curve_(new QPushButton(tr("Switch curve (BT/ZH)"), this)),
+      copy_json_(new QPushButton(tr("Copy JSON"), this)),
+      copy_csv_(new QPushButton(tr("Copy CSV"), this)) {
     header_->setWordWrap(true);
     special_->setWordWrap(true);
     eigen_->setToolTip(tr("t2 > 0: time for an unstable mode to double; < 0: time to halve (magnitude)"));
@@ -97,10 +99,8 @@ InspectorDock::InspectorDock(StudyController& controller, Selection& selection, 
     curve_row->addWidget(switch_button_, 1, 2, 1, 2);
     curve_row->addWidget(continue_button_, 2, 0, 1, 2);
     curve_row->addWidget(simulate_button_, 2, 2, 1, 2);
-    auto* copy_json = new QPushButton(tr("Copy JSON"), this);
-    auto* copy_csv = new QPushButton(tr("Copy CSV"), this);
-    curve_row->addWidget(copy_json, 3, 0, 1, 2);
-    curve_row->addWidget(copy_csv, 3, 2, 1, 2);
+    curve_row->addWidget(copy_json_, 3, 0, 1, 2);
+    curve_row->addWidget(copy_csv_, 3, 2, 1, 2);
     curve_row->addWidget(cycle_button_, 4, 0, 1, 4);
     curve_row->addWidget(branch_first_, 5, 0, 1, 2);
     curve_row->addWidget(branch_second_, 5, 2, 1, 2);
@@ -114,6 +114,12 @@ InspectorDock::InspectorDock(StudyController& controller, Selection& selection, 
     cycle_button_->setObjectName(QStringLiteral("continueCycle"));
     connect(cycle_button_, &QPushButton::clicked, this, [this] { emit continueCycle(selection_.current()); });
     layout->addLayout(curve_row);
+    for (auto* edit : {second_min_, second_max_})
+        connect(edit, &QLineEdit::textEdited, this, [this] { range_typed_ = true; });
+    connect(second_, &QComboBox::activated, this, [this] {
+        range_typed_ = false;  // another parameter: its own range
+        fillSecondRange();
+    });
     connect(&selection_, &Selection::changed, this, &InspectorDock::refresh);
     connect(&controller_, &StudyController::resultChanged, this, [this](int id) {
         if (id == selection_.current().computation) refresh();
@@ -130,9 +136,14 @@ InspectorDock::InspectorDock(StudyController& controller, Selection& selection, 
         }
         emit followCurve(selection_.current(), second_->currentData().toInt(), lo, hi);
     });
-    connect(copy_json, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(pointJson()); });
-    connect(copy_csv, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(pointCsv()); });
+    connect(copy_json_, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(pointJson()); });
+    connect(copy_csv_, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(pointCsv()); });
     refresh();
+}
+
+std::vector<QPushButton*> InspectorDock::actionButtons() const {
+    return {continue_button_, curve_button_, switch_button_, cycle_button_, branch_first_, branch_second_,
+            switch_curve_, simulate_button_, copy_json_, copy_csv_};
 }
 
 void InspectorDock::refresh() {
@@ -140,7 +151,8 @@ void InspectorDock::refresh() {
     values_->setRowCount(0);
     eigen_->setRowCount(0);
     special_->clear();
-    for (auto* b : {continue_button_, curve_button_, switch_button_, simulate_button_}) b->setEnabled(v.has_value());
+    for (auto* b : {continue_button_, curve_button_, switch_button_, simulate_button_, copy_json_, copy_csv_})
+        b->setEnabled(v.has_value());
     cycle_button_->setEnabled(false);
     for (auto* b : {branch_first_, branch_second_, switch_curve_}) b->setVisible(v && v->curve);
     if (!v) {
@@ -203,6 +215,18 @@ void InspectorDock::refresh() {
             second_->addItem(QString::fromStdString(sys.parameters()[k].name + " [" + sys.parameters()[k].display_unit + "]"),
                              static_cast<int>(k));
     if (keep >= 0 && keep < second_->count()) second_->setCurrentIndex(keep);
+    fillSecondRange();
+}
+
+void InspectorDock::fillSecondRange() {
+    const auto v = resolvePoint(controller_.study(), selection_.current());
+    if (!v || second_->currentIndex() < 0 || (range_typed_ && !second_min_->text().isEmpty())) return;
+    const auto k = static_cast<std::size_t>(second_->currentData().toInt());
+    const core::Variable& var = v->system->parameters()[k];
+    const double value = var.toDisplay(v->parameters[static_cast<Eigen::Index>(k)]);
+    const bool limited = std::isfinite(var.lower) && std::isfinite(var.upper);
+    second_min_->setText(QString::number(limited ? var.toDisplay(var.lower) : value - 20, 'g', 10));
+    second_max_->setText(QString::number(limited ? var.toDisplay(var.upper) : value + 20, 'g', 10));
 }
 
 void InspectorDock::showSpecial(const PointValues& v) {

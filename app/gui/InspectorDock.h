@@ -7,6 +7,7 @@
 
 #include <QWidget>
 #include <complex>
+#include <vector>
 
 #include "gui/Selection.h"
 
@@ -40,6 +41,11 @@ public:
     QComboBox* secondParameter() { return second_; }
     QLineEdit* secondMin() { return second_min_; }
     QLineEdit* secondMax() { return second_max_; }
+    QPushButton* copyJsonButton() { return copy_json_; }
+    QPushButton* copyCsvButton() { return copy_csv_; }
+    /// Every action button in the inspector's order (the point menu offers the enabled,
+    /// shown ones: gui/PointMenu.h).
+    std::vector<QPushButton*> actionButtons() const;
     /// The selected point as JSON {"parameters": {name[unit]: v}, "state": {...}} / CSV.
     QString pointJson() const;
     QString pointCsv() const;
@@ -66,6 +72,9 @@ private:
     void refresh();
     void showSpecial(const PointValues& v);
     void showCurvePoint(const PointValues& v);
+    /// The second parameter's range fields at its model limits (+-20 display units around
+    /// its value where it has none), unless the user typed a range.
+    void fillSecondRange();
 
     StudyController& controller_;
     Selection& selection_;
@@ -84,6 +93,9 @@ private:
     QPushButton* branch_first_;
     QPushButton* branch_second_;
     QPushButton* switch_curve_;
+    QPushButton* copy_json_;
+    QPushButton* copy_csv_;
+    bool range_typed_ = false;  ///< the second parameter's range was typed by the user
 };
 
 }  // namespace spinscape::app

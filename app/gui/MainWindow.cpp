@@ -17,6 +17,7 @@
 #include <exception>
 #include <numbers>
 
+#include "gui/AircraftFraming.h"
 #include "gui/AircraftPose.h"
 #include "gui/BasinPanel.h"
 #include "gui/BranchPlotDock.h"
@@ -26,18 +27,18 @@
 #include "gui/InspectorDock.h"
 #include "gui/MapPanel.h"
 #include "gui/PlaybackDock.h"
+#include "gui/PointMenu.h"
 #include "gui/ModelBrowserDock.h"
 #include "gui/Selection.h"
 #include "gui/SimulationPanel.h"
 #include "gui/SurfacePanel.h"
 #include "gui/SurfacePicker.h"
+#include "gui/SurfaceResultScene.h"
 #include "gui/StudyController.h"
 #include "gui/StudyTreeDock.h"
 #include "gui/TimePlotDock.h"
 #include "gui/TrimPanel.h"
 #include "gui/ViewControlsPanel.h"
-#include "figures/Figures.h"
-#include "spinscape/core/analysis/SurfaceIO.h"
 #include "spinscape/core/continuation/Continuation.h"
 #include "spinscape/render/SurfaceScene.h"
 #include "spinscape/render/SurfaceFraming.h"
@@ -226,6 +227,8 @@ void MainWindow::wireStudy() {
     // Limit cycles (issue 13): from an HB in the inspector; an orbit picked in the branch plot
     // is drawn in the cycle dock's phase plane and puts the aircraft on it.
     connect(inspector_, &InspectorDock::continueCycle, cycles_, &CycleDock::continueFrom);
+    // A right-click on a plot point: the inspector's actions for it as a menu.
+    connect(branches_, &BranchPlotDock::pointMenuRequested, new PointMenu(*inspector_, branches_), &PointMenu::popup);
     connect(branches_, &BranchPlotDock::orbitPicked, this, [this](int computation, int family, int orbit) {
         cycles_->showOrbit(computation, family, orbit);
         if (auto* d = findChild<QDockWidget*>(QStringLiteral("cyclesDock"))) d->raise();
@@ -306,7 +309,6 @@ void MainWindow::useModelMesh(const std::string& model) {
     try {
         ModelMesh m = meshForModel(model);
         mesh_ = std::move(m.mesh);
-        mesh_scale_ = m.camera_scale;
         mesh_model_ = model;
     } catch (const std::exception& e) {
         statusBar()->showMessage(tr("Mesh of %1: %2").arg(QString::fromStdString(model), QString::fromUtf8(e.what())), 10000);
@@ -322,14 +324,13 @@ void MainWindow::showSurface(int id) {
     const auto& r = study_->study().result(id);
     if (!r.surface) return;
     try {
-        const auto data = figures::surfaceData(core::analysis::surfaceJson(*study_->study().find(id)->system, *r.surface),
-                                               "surface #" + std::to_string(id));
+        // Straight from the result, not through its JSON (gui/SurfaceResultScene.h).
+        SurfaceView surface = makeSurfaceView(*study_->study().find(id)->system, *r.surface);
         showing_surface_ = true;
-        const auto scene = render::makeSurfaceScene(data);
-        view_->setScene(scene);
+        view_->setScene(surface.scene);
         // Back far enough that the axis titles fit this view's shape (issue 12).
-        view_->setCamera(render::fitCameraToScene(scene, render::cameraForSurface(), view_->width(), view_->height()));
-        surface_picker_->setSurface(id, data);
+        view_->setCamera(render::fitCameraToScene(surface.scene, render::cameraForSurface(), view_->width(), view_->height()));
+        surface_picker_->setSurface(id, std::move(surface.data));
     } catch (const std::exception& e) {
         statusBar()->showMessage(tr("Surface: %1").arg(QString::fromUtf8(e.what())), 10000);
     }
@@ -393,13 +394,15 @@ void MainWindow::rebuildScene() {
     options.attitude = controls_->attitude();
     options.show_body_axes = controls_->showBodyAxes();
     options.show_ground = controls_->showGround();
-    view_->setScene(render::makeAircraftScene(options, mesh_));
+    render::Scene scene = render::makeAircraftScene(options, mesh_);
+    fitAxisArrowsToMesh(scene, mesh_);
+    view_->setScene(std::move(scene));
+    refitAircraftView(*view_);  // the new attitude framed, unless the user moved the camera
 }
 
 void MainWindow::applyViewPreset(render::ViewPreset preset) {
-    render::Camera camera = render::cameraForView(preset, controls_->attitude());
-    camera.distance_m *= mesh_scale_;
-    view_->setCamera(camera);
+    // The preset's direction, as close as the aircraft and its arrows fit (gui/AircraftFraming.h).
+    frameAircraftView(*view_, render::cameraForView(preset, controls_->attitude()));
 }
 
 void MainWindow::exportImage() {

@@ -120,7 +120,6 @@ private:
 
     render::TriangleMesh mesh_;
     std::string mesh_model_;   ///< the model whose mesh mesh_ is ("" = the generic fighter)
-    double mesh_scale_ = 1.0;  ///< camera distance factor for mesh_
     StudyController* study_;
     Selection* selection_;
     widgets::RenderView* view_;

@@ -1,18 +1,23 @@
 // The starting layout and the exploration view's aircraft (real MainWindow, offscreen):
 //  - the Branches dock's legend lies outside the axis rect at the starting layout, so it
 //    never covers a branch, and the plot keeps room for its labels;
-//  - the 3-D view draws the chosen model's own mesh (ALFLEX, F-111A) with the camera scaled
-//    to the mesh's size. Screenshots: workstation-start-alflex.png, workstation-start-f111a.png.
+//  - the 3-D view draws the chosen model's own mesh (ALFLEX, F-111A, F-16) with the camera
+//    fitted to the posed mesh and its arrows: all inside the view, not from far away.
+//    Screenshots: workstation-start-alflex.png, workstation-start-<model>-view.png.
 #include <gtest/gtest.h>
 
 #include <QComboBox>
+#include <set>
 #include <variant>
 #include <filesystem>
 #include <qcustomplot.h>
 
 #include "SpinscapeTestPaths.h"
 #include "WorkstationDriver.h"
+#include "gui/AircraftFraming.h"
 #include "gui/AircraftPose.h"
+#include "gui/ViewControlsPanel.h"
+#include "spinscape/render/SurfaceScene.h"
 #include "spinscape/render/AircraftMesh.h"
 #include "spinscape/widgets/RenderView.h"
 
@@ -49,33 +54,65 @@ TEST(Layout, BranchLegendOutsideTheAxisRectAtTheStartingLayout) {
     shot(w, "alflex");
 }
 
-TEST(Layout, TheAircraftViewDrawsTheModelsOwnMesh) {
+// Every extent point (posed mesh, arrow tips) projects inside the view at least `margin`
+// pixels from its edges.
+bool insideWithMargin(const spinscape::render::Camera& camera, const std::vector<spinscape::render::Vec3>& points,
+                      int w, int h, double margin) {
+    for (const auto& p : points) {
+        const auto s = spinscape::render::projectToImage(camera, p, w, h);
+        if (!(s[2] > 0) || s[0] < margin || s[0] > w - margin || s[1] < margin || s[1] > h - margin) return false;
+    }
+    return true;
+}
+
+TEST(Layout, TheAircraftViewFramesEachModelsOwnMesh) {
     MainWindow w;
     w.resize(1500, 950);
     w.show();
-    // ALFLEX is the panel's first model: its mesh, about 2.5x smaller than the fighter.
-    const auto alflex = spinscape::app::meshForModel("alflex");
-    const auto fighter = spinscape::app::meshForModel("");
-    EXPECT_LT(alflex.camera_scale, 0.6 * fighter.camera_scale);
-    const auto points = [](const spinscape::render::Scene& s) {
-        std::size_t n = 0;
-        for (const auto& layer : s.layers())
-            if (const auto* m = std::get_if<spinscape::render::MeshLayer>(&layer.content)) n += m->mesh.points.size();
-        return n;
-    };
-    const double alflex_distance = w.renderView()->camera().distance_m;
-    const std::size_t alflex_points = points(w.renderView()->scene());
-    ASSERT_TRUE(chooseText(w.continuationPanel()->modelBox(), "f111a"));
     QApplication::processEvents();
-    const double f111_distance = w.renderView()->camera().distance_m;
-    const auto f111 = spinscape::app::meshForModel("f111a");
-    EXPECT_NEAR(f111_distance / alflex_distance, f111.camera_scale / alflex.camera_scale, 1e-9);
-    EXPECT_NE(points(w.renderView()->scene()), alflex_points);  // another mesh is drawn
-    shot(w, "f111a");
-    ASSERT_TRUE(chooseText(w.continuationPanel()->modelBox(), "alflex"));
+    auto* view = w.renderView();
+    std::set<std::size_t> mesh_sizes;
+    // ALFLEX (the panel's first model, the 6 m vehicle that was cut off at the right), the
+    // F-111A and the F-16: each framed whole, with its arrows, and not from far away.
+    for (const char* model : {"alflex", "f111a", "f16"}) {
+        SCOPED_TRACE(model);
+        ASSERT_TRUE(chooseText(w.continuationPanel()->modelBox(), model));
+        QApplication::processEvents();
+        const auto points = spinscape::app::aircraftExtent(view->scene());
+        ASSERT_FALSE(points.empty());
+        const auto mesh = spinscape::app::meshForModel(model);
+        mesh_sizes.insert(mesh.mesh.points.size());
+        const auto camera = view->camera();
+        const int vw = view->width(), vh = view->height();
+        const double margin = 0.06 * std::min(vw, vh);
+        EXPECT_TRUE(insideWithMargin(camera, points, vw, vh, margin - 0.5)) << "cut off in a " << vw << "x" << vh << " view";
+        auto closer = camera;
+        closer.distance_m *= 0.85;
+        EXPECT_FALSE(insideWithMargin(closer, points, vw, vh, margin)) << "framed from too far: fits at 0.85x the distance";
+        spinscape::render::Bounds bounds;
+        for (const auto& p : points) bounds.include(p);
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(camera.focal_point[i], bounds.center()[i], 1e-9);
+        shot(w, std::string(model) + "-view");
+    }
+    EXPECT_EQ(mesh_sizes.size(), 3u) << "each model draws its own mesh";
+    // A new attitude (a selected roll equilibrium) is framed again; a camera the user moved
+    // stays where the user put it.
+    auto* controls = w.findChild<spinscape::app::ViewControlsPanel*>();
+    ASSERT_NE(controls, nullptr);
+    controls->setAttitudeDegrees(60, 20, 30);
+    emit controls->attitudeChanged();  // as the spin boxes do
     QApplication::processEvents();
-    EXPECT_NEAR(w.renderView()->camera().distance_m, alflex_distance, 1e-9);
-    shot(w, "alflex-view");
+    const auto points = spinscape::app::aircraftExtent(view->scene());
+    EXPECT_TRUE(insideWithMargin(view->camera(), points, view->width(), view->height(),
+                                 0.06 * std::min(view->width(), view->height()) - 0.5));
+    auto moved = view->camera();
+    moved.orbit(20, 5);
+    view->setCamera(moved);
+    controls->setAttitudeDegrees(0, 0, 0);
+    emit controls->attitudeChanged();
+    QApplication::processEvents();
+    EXPECT_EQ(view->camera().azimuth_deg, moved.azimuth_deg);
+    EXPECT_EQ(view->camera().distance_m, moved.distance_m);
 }
 
 }  // namespace

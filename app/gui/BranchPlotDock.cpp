@@ -175,9 +175,9 @@ double BranchPlotDock::valueOf(const Axis& a, const core::Vector& x, const core:
     switch (a.kind) {
         case 'x': return system_->states()[static_cast<std::size_t>(a.index)].toDisplay(x[a.index]);
         case 'y': {
-            core::Vector y(static_cast<Eigen::Index>(system_->outputs().size()));
-            system_->evaluateOutputs(x, p, y);
-            return system_->outputs()[static_cast<std::size_t>(a.index)].toDisplay(y[a.index]);
+            outputs_.resize(static_cast<Eigen::Index>(system_->outputs().size()));
+            system_->evaluateOutputs(x, p, outputs_);
+            return system_->outputs()[static_cast<std::size_t>(a.index)].toDisplay(outputs_[a.index]);
         }
         default: return system_->parameters()[static_cast<std::size_t>(a.index)].toDisplay(p[a.index]);
     }
@@ -203,9 +203,17 @@ void BranchPlotDock::addRun(int computation, int branch, bool curve, std::vector
         s.y.clear();
         s.pick_ids.clear();
     };
+    // One parameter vector for every point (parametersAt would allocate one per point).
+    core::Vector p = curve ? r.curves[b].parameters : r.branches[b].parameters;
+    s.x.reserve(n), s.y.reserve(n), s.pick_ids.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
         const core::Vector& x = curve ? r.curves[b].points[i].state : r.branches[b].points[i].state;
-        const core::Vector p = curve ? r.curves[b].parametersAt(i) : r.branches[b].parametersAt(i);
+        if (curve) {
+            p[r.curves[b].free_parameters[0]] = r.curves[b].points[i].parameters[0];
+            p[r.curves[b].free_parameters[1]] = r.curves[b].points[i].parameters[1];
+        } else {
+            p[r.branches[b].free_parameter] = r.branches[b].points[i].parameter;
+        }
         const std::string& label = curve ? r.curves[b].points[i].stability.label : r.branches[b].points[i].stability.label;
         const Style style = curve ? Style::Stable : styleOf(label);
         const double vx = valueOf(ax, x, p), vy = valueOf(ay, x, p);
@@ -252,6 +260,7 @@ void BranchPlotDock::addCycleFamilies(int computation, std::vector<widgets::Plot
 
 void BranchPlotDock::redraw(bool reset) {
     if (!system_) return;
+    const widgets::PlotUpdate once(*panel_);  // one replot for the whole redraw
     targets_.clear();
     std::vector<widgets::PlotSeries> series;
     std::set<int> styles;

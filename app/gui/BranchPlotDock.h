@@ -75,6 +75,7 @@ private:
     core::study::ModelRef model_;
     std::shared_ptr<const core::DynamicalSystem> system_;
     std::vector<Target> targets_;
+    mutable core::Vector outputs_;  ///< valueOf's scratch for derived outputs
     QTimer* partial_redraw_;  ///< coalesces redraws of partial results
     QPointF right_press_;  ///< where the right button went down (a click, not a drag)
     bool user_moved_ = false;

@@ -86,14 +86,21 @@ void addSurfaceAxes(Scene& scene, const SurfaceBox& box, const std::array<std::s
     scene.set("titles", axis_titles);
 }
 
+ImageProjection::ImageProjection(const Camera& camera, int w, int h)
+    : position_(camera.position()), view_(camera.viewDirection()), right_(camera.screenRight()),
+      up_(camera.screenUp()), half_(std::tan(camera.view_angle_deg * 3.14159265358979323846 / 360.0)),
+      aspect_(static_cast<double>(w) / static_cast<double>(h)), w_(w), h_(h) {}
+
+Vec3 ImageProjection::operator()(const Vec3& world) const {
+    const Vec3 d = world - position_;
+    const double depth = dot(d, view_);
+    const double x = dot(d, right_) / (depth * half_ * aspect_);
+    const double y = dot(d, up_) / (depth * half_);
+    return {(x + 1.0) / 2.0 * w_, (1.0 - y) / 2.0 * h_, depth};
+}
+
 Vec3 projectToImage(const Camera& camera, const Vec3& world, int w, int h) {
-    const Vec3 d = world - camera.position();
-    const double depth = dot(d, camera.viewDirection());
-    const double half = std::tan(camera.view_angle_deg * 3.14159265358979323846 / 360.0);
-    const double aspect = static_cast<double>(w) / static_cast<double>(h);
-    const double x = dot(d, camera.screenRight()) / (depth * half * aspect);
-    const double y = dot(d, camera.screenUp()) / (depth * half);
-    return {(x + 1.0) / 2.0 * w, (1.0 - y) / 2.0 * h, depth};
+    return ImageProjection(camera, w, h)(world);
 }
 
 int pickVertex(const SurfaceSceneData& data, const Camera& camera, int w, int h, double px, double py,
@@ -101,8 +108,9 @@ int pickVertex(const SurfaceSceneData& data, const Camera& camera, int w, int h,
     const SurfaceBox box = fitSurfaceBox(data);
     int best = -1;
     double best_depth = 0, best_distance = 0;
+    const ImageProjection project(camera, w, h);
     for (std::size_t i = 0; i < data.vertices.size(); ++i) {
-        const Vec3 s = projectToImage(camera, box.toWorld(data.vertices[i]), w, h);
+        const Vec3 s = project(box.toWorld(data.vertices[i]));
         const double distance = std::hypot(s[0] - px, s[1] - py);
         if (!(s[2] > 0) || distance > radius_px) continue;
         // Nearest the camera among the candidates; by a depth margin of one unit (the

@@ -43,8 +43,9 @@ std::vector<Extent> extents(const Scene& scene) {
 }
 
 bool fits(const std::vector<Extent>& points, const Camera& camera, int w, int h, double margin) {
+    const ImageProjection project(camera, w, h);
     for (const Extent& e : points) {
-        const Vec3 s = projectToImage(camera, e.at, w, h);
+        const Vec3 s = project(e.at);
         if (!(s[2] > 0)) return false;
         if (s[0] - e.half_w < margin || s[0] + e.half_w > w - margin) return false;
         if (s[1] - e.half_h < margin || s[1] + e.half_h > h - margin) return false;

@@ -14,6 +14,7 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTest>
+#include <QTimer>
 #include <functional>
 #include <qcustomplot.h>
 #include <string>
@@ -25,11 +26,17 @@
 
 namespace spinscape::testing {
 
-/// Runs the event loop until pred() or timeout; returns pred().
+/// Runs the event loop until pred() or timeout; returns pred(). It waits for events (a 2 ms
+/// timer wakes it to look again) instead of spinning: a spinning GUI thread took a core of
+/// this 2-core machine from the worker it waited for, and counted as the GUI's CPU time in
+/// the benchmarks.
 inline bool waitUntil(const std::function<bool()>& pred, int timeout_ms) {
     QElapsedTimer timer;
     timer.start();
-    while (!pred() && timer.elapsed() < timeout_ms) QApplication::processEvents(QEventLoop::AllEvents, 5);
+    QTimer wake;
+    wake.start(2);
+    while (!pred() && timer.elapsed() < timeout_ms)
+        QApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents);
     return pred();
 }
 

@@ -54,7 +54,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(t
 void PlotPanel::setAxisLabels(const QString& x_label, const QString& y_label) {
     plot_->xAxis->setLabel(x_label);
     plot_->yAxis->setLabel(y_label);
-    plot_->replot();
+    requestReplot();
 }
 
 void PlotPanel::setTitle(const QString& title) {
@@ -64,7 +64,7 @@ void PlotPanel::setTitle(const QString& title) {
     } else if (auto* text = qobject_cast<QCPTextElement*>(plot_->plotLayout()->element(0, 0))) {
         text->setText(title);
     }
-    plot_->replot();
+    requestReplot();
 }
 
 QString PlotPanel::title() const {
@@ -100,7 +100,7 @@ bool PlotPanel::addSeries(const PlotSeries& series) {
     if (series.x.size() != series.y.size()) return false;
     makeCurve(series);
     plot_->rescaleAxes();
-    plot_->replot();
+    requestReplot();
     return true;
 }
 
@@ -112,7 +112,7 @@ int PlotPanel::addSeries(const std::vector<PlotSeries>& series, bool keep_range)
         ++added;
     }
     if (!keep_range) resetView();
-    plot_->replot();
+    requestReplot();
     return added;
 }
 
@@ -139,7 +139,7 @@ void PlotPanel::setHighlight(std::optional<QPointF> point) {
     }
     highlight_->data()->clear();
     if (point) highlight_->addData(0.0, point->x(), point->y());
-    plot_->replot();
+    requestReplot();
 }
 
 void PlotPanel::clear() {
@@ -149,7 +149,7 @@ void PlotPanel::clear() {
     plot_->clearItems();
     highlight_ = nullptr;
     targets_.clear();
-    plot_->replot();
+    requestReplot();
 }
 
 void PlotPanel::resetView() {
@@ -162,7 +162,24 @@ void PlotPanel::resetView() {
     }
 }
 
-void PlotPanel::replot() { plot_->replot(); }
+void PlotPanel::replot() { requestReplot(); }
+
+void PlotPanel::requestReplot() {
+    if (held_ > 0) {
+        replot_held_ = true;
+        return;
+    }
+    plot_->replot();
+}
+
+void PlotPanel::beginUpdate() { ++held_; }
+
+void PlotPanel::endUpdate() {
+    if (held_ > 0 && --held_ == 0 && replot_held_) {
+        replot_held_ = false;
+        plot_->replot();
+    }
+}
 
 int PlotPanel::seriesCount() const { return plot_->plottableCount(); }
 QString PlotPanel::xLabel() const { return plot_->xAxis->label(); }

@@ -12,6 +12,7 @@
 
 #include "../WorkstationDriver.h"
 #include "gui/SurfacePanel.h"
+#include "spinscape/widgets/RenderView.h"
 
 namespace {
 
@@ -56,6 +57,11 @@ void BM_AlflexBranchRecompute(benchmark::State& state) {
 }
 BENCHMARK(BM_AlflexBranchRecompute)->Arg(0)->Arg(1)->ArgName("discover")->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The edit alternates two values of a fixed parameter. Arg 0 edits the altitude h (20000 /
+// 20010 ft): the branch keeps the lateral symmetry, 4.9 k points as `spinscape continue
+// --model f111a --free delta_e --start trim --both --ds-max 0.5` (test_gui_cli_branch).
+// Arg 1 edits delta_a (0 / 0.001 deg), last session's edit: 0.001 deg breaks the symmetry
+// and that branch has 9.2 k points, so the average is 7 k.
 void BM_F111AElevatorBranchRecompute(benchmark::State& state) {
     MainWindow w;
     w.resize(1400, 900);
@@ -68,9 +74,12 @@ void BM_F111AElevatorBranchRecompute(benchmark::State& state) {
     panel->advancedBox()->setChecked(true);
     chooseText(panel->scalingBox(), "display");
     typeInto(panel->dsMaxEdit(), "0.5");
-    recomputeOnEnter(state, w, "delta_a", "0", "0.001");
+    if (state.range(0) == 0)
+        recomputeOnEnter(state, w, "h", "20000", "20010");
+    else
+        recomputeOnEnter(state, w, "delta_a", "0", "0.001");
 }
-BENCHMARK(BM_F111AElevatorBranchRecompute)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_F111AElevatorBranchRecompute)->Arg(0)->Arg(1)->ArgName("aileron_edit")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_AlflexSurface21Rows(benchmark::State& state) {
     MainWindow w;
@@ -84,6 +93,10 @@ void BM_AlflexSurface21Rows(benchmark::State& state) {
     typeInto(panel->rowsEdit(), "21");
     auto& controller = w.studyController();
     std::size_t vertices = 0;
+    double frame_ms = 0, last_frame_ms = 0;
+    int frames_seen = 0;
+    const auto frame_connection = QObject::connect(w.renderView(), &spinscape::widgets::RenderView::frameRendered, &w,
+                                                   [&last_frame_ms](int, int, double ms) { last_frame_ms = ms; });
     for (auto _ : state) {
         int finished = -1;
         // MainWindow draws the surface in its own runFinished slot, connected before this one.
@@ -98,8 +111,19 @@ void BM_AlflexSurface21Rows(benchmark::State& state) {
             break;
         }
         vertices += controller.study().result(id).surface->vertices.size();
+        // The view's frame of the new scene (llvmpipe, on the GUI thread's event loop) is
+        // reported apart, untimed: frame_ms.
+        state.PauseTiming();
+        const int frames = w.renderView()->framesRendered();
+        if (waitUntil([&] { return w.renderView()->framesRendered() > frames; }, 10000)) {
+            frame_ms += last_frame_ms;
+            ++frames_seen;
+        }
+        state.ResumeTiming();
     }
+    QObject::disconnect(frame_connection);
     state.counters["vertices"] = benchmark::Counter(static_cast<double>(vertices), benchmark::Counter::kAvgIterations);
+    if (frames_seen > 0) state.counters["frame_ms"] = frame_ms / frames_seen;
 }
 BENCHMARK(BM_AlflexSurface21Rows)->Unit(benchmark::kMillisecond)->UseRealTime();
 

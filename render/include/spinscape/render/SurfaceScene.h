@@ -84,5 +84,18 @@ int pickVertex(const SurfaceSceneData& data, const Camera& camera, int w, int h,
                double radius_px = 12.0);
 /// Image position (pixels, y down) and depth of a world point under the camera.
 Vec3 projectToImage(const Camera& camera, const Vec3& world, int w, int h);
+/// projectToImage for many points under one camera: the camera's position and axes (a dozen
+/// sines and cosines) computed once, not per point (fitting a surface's 20 k points took
+/// 100 ms on the GUI thread); the same numbers, bit for bit.
+class ImageProjection {
+public:
+    ImageProjection(const Camera& camera, int w, int h);
+    Vec3 operator()(const Vec3& world) const;
+
+private:
+    Vec3 position_, view_, right_, up_;
+    double half_, aspect_;
+    int w_, h_;
+};
 
 }  // namespace spinscape::render

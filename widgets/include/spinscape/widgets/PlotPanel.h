@@ -67,6 +67,11 @@ public:
     /// Fits the axes to the data (the "reset" after zooming or panning).
     void resetView();
     void replot();
+    /// Holds the replots of the calls that follow (clear, titles, series, highlight: each
+    /// redraws the whole plot) until the matching endUpdate, which replots once if any was
+    /// asked for. Nests. (A branch redraw made five full replots of every series.)
+    void beginUpdate();
+    void endUpdate();
     int seriesCount() const;
     QString xLabel() const;
     QString yLabel() const;
@@ -90,10 +95,25 @@ private:
         std::vector<int> ids;
     };
     QCPCurve* makeCurve(const PlotSeries& series);
+    void requestReplot();
     QCustomPlot* plot_;
     QCPCurve* highlight_ = nullptr;
     std::vector<PickTarget> targets_;
     QPointF press_pixel_;
+    int held_ = 0;             ///< beginUpdate depth
+    bool replot_held_ = false;  ///< a replot was asked for while held
+};
+
+/// beginUpdate for a scope.
+class PlotUpdate {
+public:
+    explicit PlotUpdate(PlotPanel& panel) : panel_(panel) { panel_.beginUpdate(); }
+    ~PlotUpdate() { panel_.endUpdate(); }
+    PlotUpdate(const PlotUpdate&) = delete;
+    PlotUpdate& operator=(const PlotUpdate&) = delete;
+
+private:
+    PlotPanel& panel_;
 };
 
 }  // namespace spinscape::widgets

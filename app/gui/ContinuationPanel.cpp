@@ -18,6 +18,7 @@
 #include "cli/StartOptions.h"
 #include "cli/ModelOptions.h"
 #include "gui/StudyController.h"
+#include "gui/ValueTable.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/models/ModelRegistry.h"
 
@@ -181,20 +182,10 @@ void ContinuationPanel::fillFreeRange() {
     fixed_->setRowCount(0);
     for (std::size_t i = 0; i < vars.size(); ++i) {
         if (i == k) continue;
-        const int row = fixed_->rowCount();
-        fixed_->insertRow(row);
-        auto fixedItem = [](const QString& text) {
-            auto* item = new QTableWidgetItem(text);
-            item->setFlags(item->flags() & ~Qt::ItemIsEditable);
-            return item;
-        };
-        fixed_->setItem(row, 0, fixedItem(QString::fromStdString(vars[i].name)));
-        fixed_->setItem(row, 1, new QTableWidgetItem(number(vars[i].toDisplay(parameters_[static_cast<Eigen::Index>(i)]))));
-        fixed_->setItem(row, 2, fixedItem(QString::fromStdString(vars[i].display_unit)));
         const QString range = std::isfinite(vars[i].lower) || std::isfinite(vars[i].upper)
                                   ? number(vars[i].toDisplay(vars[i].lower)) + " .. " + number(vars[i].toDisplay(vars[i].upper))
                                   : QString();
-        fixed_->setItem(row, 3, fixedItem(range));
+        addValueRow(*fixed_, vars[i], parameters_[static_cast<Eigen::Index>(i)], range);
     }
     filling_ = false;
 }

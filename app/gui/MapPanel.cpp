@@ -98,16 +98,11 @@ study::Computation MapPanel::computation() const {
     const study::Computation branch = continuation_.computation();
     const auto& sys = *branch.system;
     const auto& problem = branch.continuation.problem;
-    const auto k2 = sys.requireParameterIndex(second_->currentText().toStdString());
-    if (k2 == problem.free_parameter) throw InputError("second parameter: must differ from the free parameter");
+    const SecondParameter second = checkSecondParameter(sys, problem.free_parameter, second_->currentText(),
+                                                        min_->text(), max_->text());
+    const auto k2 = second.index;
     const auto& var = sys.parameters()[static_cast<std::size_t>(k2)];
-    const double lo = var.fromDisplay(parseNumber(min_->text().trimmed().toStdString(), "from")),
-                 hi = var.fromDisplay(parseNumber(max_->text().trimmed().toStdString(), "to"));
-    if (!(lo < hi)) throw InputError("second parameter range: 'from' must be below 'to'");
-    for (double v : {lo, hi})
-        if (v < var.lower || v > var.upper)
-            throw InputError("second parameter range: " + std::to_string(var.toDisplay(v)) + " " + var.display_unit +
-                             " is outside " + var.name + "'s range");
+    const double lo = second.min, hi = second.max;
     const auto [w, h] = parseSize(grid_->text().trimmed().toStdString(), "count grid");
     if (w < 2 || h < 2 || w > 2001 || h > 2001) throw InputError("count grid: each side must be in [2, 2001]");
     const auto starts = static_cast<int>(parseWhole(starts_->text().trimmed().toStdString(), "Newton starts", 0, 100000));

@@ -89,17 +89,15 @@ study::Computation SurfacePanel::computation() const {
     const study::Computation branch = continuation_.computation();
     const auto& sys = *branch.system;
     const auto& problem = branch.continuation.problem;
-    const auto k2 = sys.requireParameterIndex(second_->currentText().toStdString());
-    if (k2 == problem.free_parameter) throw InputError("second parameter: must differ from the free parameter");
-    bool ok_lo = false, ok_hi = false, ok_rows = false;
-    const double lo = min_->text().toDouble(&ok_lo), hi = max_->text().toDouble(&ok_hi);
+    const SecondParameter second = checkSecondParameter(sys, problem.free_parameter, second_->currentText(),
+                                                        min_->text(), max_->text());
+    const auto k2 = second.index;
+    bool ok_rows = false;
     const int rows = rows_->text().toInt(&ok_rows);
-    if (!ok_lo || !ok_hi || !(lo < hi)) throw InputError("second parameter range: two numbers, from < to");
     if (!ok_rows || rows < 2 || rows > 401) throw InputError("rows: an integer from 2 to 401");
     const auto& var = sys.parameters()[static_cast<std::size_t>(k2)];
-    for (double v : {lo, hi})
-        if (var.fromDisplay(v) < var.lower || var.fromDisplay(v) > var.upper)
-            throw InputError("second parameter range: " + std::to_string(v) + " is outside " + var.name + "'s range");
+    // The rows spaced in display units, then internal (as before).
+    const double lo = second.min_display, hi = second.max_display;
     study::Computation c;
     c.kind = study::ComputationKind::Surface;
     c.model = branch.model;

@@ -14,6 +14,7 @@
 #include "cli/Arguments.h"
 #include "cli/ModelOptions.h"
 #include "gui/StudyController.h"
+#include "gui/ValueTable.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/Variable.h"
 #include "spinscape/core/models/ModelRegistry.h"
@@ -140,19 +141,7 @@ void TrimPanel::loadModel() {
 void TrimPanel::fillValues() {
     filling_ = true;
     values_->setRowCount(0);
-    auto add = [this](const core::Variable& v, double value, const QString& kind) {
-        const int row = values_->rowCount();
-        values_->insertRow(row);
-        auto fixedItem = [](const QString& text) {
-            auto* item = new QTableWidgetItem(text);
-            item->setFlags(item->flags() & ~Qt::ItemIsEditable);
-            return item;
-        };
-        values_->setItem(row, 0, fixedItem(QString::fromStdString(v.name)));
-        values_->setItem(row, 1, new QTableWidgetItem(number(v.toDisplay(value))));
-        values_->setItem(row, 2, fixedItem(QString::fromStdString(v.display_unit)));
-        values_->setItem(row, 3, fixedItem(kind));
-    };
+    auto add = [this](const core::Variable& v, double value, const QString& kind) { addValueRow(*values_, v, value, kind); };
     const auto& states = system_->states();
     for (std::size_t i = 0; i < states.size(); ++i) add(states[i], state_[static_cast<Eigen::Index>(i)], tr("state (guess)"));
     const auto& params = system_->parameters();

@@ -19,9 +19,12 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 // below a grey grid showed before (issue 12).
 const Rgb kSkyTop{0.26, 0.47, 0.78};
 const Rgb kSkyHaze{0.80, 0.87, 0.95};
-const Rgb kGroundNear{0.40, 0.50, 0.27};
+// The ground planes are unlit (GridLayer::lit, the movie's speed); their colours are the
+// shade the lit planes had, 0.82 of (0.40, 0.50, 0.27) and (0.47, 0.53, 0.34) as read off
+// the golden images, so the view looks as before.
+const Rgb kGroundNear{0.328, 0.41, 0.221};
 const Rgb kGroundLines{0.31, 0.39, 0.21};
-const Rgb kGroundFar{0.47, 0.53, 0.34};
+const Rgb kGroundFar{0.385, 0.435, 0.279};
 const Rgb kControlSurface{0.50, 0.56, 0.64};  // a shade apart from the skin so deflections show
 const Rgb kTrailLeft{0.90, 0.25, 0.20};        // port red, starboard green (navigation lights)
 const Rgb kTrailRight{0.15, 0.70, 0.25};
@@ -239,6 +242,7 @@ Scene AircraftMotionView::sceneAt(double t, const Camera& camera, int width, int
         near.spacing_m = kGridSpacingM;
         near.plane_color = kGroundNear;
         near.line_color = kGroundLines;
+        near.lit = false;
         scene.set(layer_names::kGround, near);
         GridLayer far;
         far.center = {s.position_ned_m[0], s.position_ned_m[1], ground_z + 0.3};
@@ -246,6 +250,7 @@ Scene AircraftMotionView::sceneAt(double t, const Camera& camera, int width, int
         far.spacing_m = kHorizonHalfExtentM;
         far.plane_color = kGroundFar;
         far.line_color = kGroundFar;
+        far.lit = false;
         scene.set(layer_names::kHorizon, far);
     }
     return scene;

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "VtkLayerCache.h"
+#include "spinscape/render/EdgeAntialiasing.h"
 
 namespace spinscape::render {
 
@@ -28,7 +29,7 @@ struct OffscreenRenderer::Impl {
     int height = 0;
     bool initialized = false;
     int multisamples = 4;
-    bool fast_antialiasing = false;  // the current scene's choice: FXAA instead of multisampling
+    bool fast_antialiasing = false;  // the current scene's choice: edge blend instead of multisampling
     vtkSmartPointer<vtkGenericOpenGLRenderWindow> window =
         vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
     vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
@@ -127,11 +128,14 @@ Image OffscreenRenderer::render(const Camera& camera, int width, int height) {
         throw std::invalid_argument("OffscreenRenderer::render: size out of range");
     impl_->makeCurrent(width, height);
     impl_->window->SetMultiSamples(impl_->fast_antialiasing ? 0 : impl_->multisamples);
-    impl_->renderer->SetUseFXAA(impl_->fast_antialiasing);
     impl_->applyCamera(camera);
     impl_->window->Render();
     glFinish();
-    return impl_->readBack();
+    Image image = impl_->readBack();
+    // On the read-back frame rather than VTK's FXAA pass, which on llvmpipe cost as much
+    // as the whole scene (EdgeAntialiasing.h).
+    if (impl_->fast_antialiasing) antialiasEdges(image);
+    return image;
 }
 
 Image OffscreenRenderer::render(const Scene& scene, const Camera& camera, int width, int height) {

@@ -204,8 +204,12 @@ Props buildProps(const GridLayer& layer) {
     plane->SetPolys(quads);
     auto plane_actor = actorFor(plane, false);
     setColor(plane_actor->GetProperty(), layer.plane_color);
-    plane_actor->GetProperty()->SetAmbient(0.55);
-    plane_actor->GetProperty()->SetDiffuse(0.45);
+    if (layer.lit) {
+        plane_actor->GetProperty()->SetAmbient(0.55);
+        plane_actor->GetProperty()->SetDiffuse(0.45);
+    } else {
+        plane_actor->GetProperty()->LightingOff();  // exactly plane_color (GridLayer::lit)
+    }
 
     // Grid lines lifted 2 cm above the plane (towards -z) so they never z-fight with it.
     vtkNew<vtkPoints> line_points;

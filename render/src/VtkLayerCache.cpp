@@ -104,7 +104,7 @@ bool update(Props& props, const ArrowLayer& built, const ArrowLayer& now) {
 
 bool update(Props& props, const GridLayer& built, const GridLayer& now) {
     if (props.size() != 2 || built.half_extent_m != now.half_extent_m || built.spacing_m != now.spacing_m ||
-        !same(built.plane_color, now.plane_color) || !same(built.line_color, now.line_color))
+        !same(built.plane_color, now.plane_color) || !same(built.line_color, now.line_color) || built.lit != now.lit)
         return false;
     const Vec3 d = now.center - built.center;
     for (vtkProp* p : props) {

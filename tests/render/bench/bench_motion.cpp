@@ -19,6 +19,7 @@
 
 #include "spinscape/core/io/CsvTable.h"
 #include "spinscape/core/io/ResourceDir.h"
+#include "spinscape/render/EdgeAntialiasing.h"
 #include "spinscape/render/MovieRender.h"
 
 using namespace spinscape::render;
@@ -109,6 +110,45 @@ void BM_MotionRasterOnly800x600(benchmark::State& state) {
 }
 BENCHMARK(BM_MotionRasterOnly800x600)->Arg(4)->Arg(2)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
+// One movie frame's rendering and read-back at 1280x720 (FXAA, as the movie): the part of
+// BM_Movie10s30fps1280x720 that llvmpipe's pixel work dominates.
+void BM_MotionFrame1280x720(benchmark::State& state) {
+    const AircraftMotionView view(spinHistory(), f111a());
+    OffscreenRenderer renderer;
+    renderer.render(view.sceneAt(2.0, view.cameraAt(2.0), 1280, 720), view.cameraAt(2.0), 1280, 720);
+    double t = 2.0;
+    const double cpu0 = processCpuSeconds();
+    for (auto _ : state) {
+        const Camera camera = view.cameraAt(t);
+        benchmark::DoNotOptimize(renderer.render(view.sceneAt(t, camera, 1280, 720), camera, 1280, 720));
+        t = std::fmod(t + 1.0 / 30.0, 12.0);
+    }
+    state.SetItemsProcessed(state.iterations());
+    reportCpuPerFrame(state, cpu0);
+}
+BENCHMARK(BM_MotionFrame1280x720)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+
+// The edge blend alone on a rendered 1280x720 frame (EdgeAntialiasing.h): what the
+// anti-aliasing of a movie frame costs on the CPU.
+void BM_EdgeAntialiasing1280x720(benchmark::State& state) {
+    const AircraftMotionView view(spinHistory(), f111a());
+    OffscreenRenderer renderer;
+    Scene scene = view.sceneAt(2.0, view.cameraAt(2.0), 1280, 720);
+    scene.fast_antialiasing = false;
+    renderer.setMultiSamples(0);
+    const Image frame = renderer.render(scene, view.cameraAt(2.0), 1280, 720);
+    Image image = frame;
+    for (auto _ : state) {
+        state.PauseTiming();
+        image.rgba = frame.rgba;
+        state.ResumeTiming();
+        antialiasEdges(image);
+        benchmark::DoNotOptimize(image.rgba.data());
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_EdgeAntialiasing1280x720)->Unit(benchmark::kMillisecond);
+
 void BM_Movie10s30fps1280x720(benchmark::State& state) {
     const AircraftMotionView view(spinHistory(), f111a());
     OffscreenRenderer renderer;
@@ -122,6 +162,7 @@ void BM_Movie10s30fps1280x720(benchmark::State& state) {
         state.counters["frames"] = r.frames;
     }
     state.counters["cpu_s"] = processCpuSeconds() - cpu0;
+    state.counters["file_MB"] = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
     std::filesystem::remove(path);
 }
 BENCHMARK(BM_Movie10s30fps1280x720)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();

@@ -59,6 +59,11 @@ struct GridLayer {
     double spacing_m = 5;
     Rgb plane_color{0.55, 0.56, 0.52};
     Rgb line_color{0.40, 0.41, 0.38};
+    /// false: the plane is drawn unlit, in exactly plane_color. Under the renderer's
+    /// directional lights a flat plane is one shade anyway, and on llvmpipe the lit shader
+    /// over the half of the frame a ground covers was the costliest pixel work of the motion
+    /// view (issue 12's movie speed).
+    bool lit = true;
 };
 
 /// Text anchored at world points, drawn over the 3-D scene so no surface can hide it: tick
@@ -110,9 +115,9 @@ public:
     /// Background gradient: bottom of the image to top.
     Rgb background_bottom{0.78, 0.80, 0.84};
     Rgb background_top{0.40, 0.52, 0.68};
-    /// Smooth edges with FXAA (one cheap pass over the image) instead of the renderer's
-    /// multisampling: for animated views, where 4x multisampling on llvmpipe costs 2.6 times
-    /// the whole frame (issue 12's frame rate).
+    /// Smooth edges with an FXAA-style edge blend on the read-back image (EdgeAntialiasing.h)
+    /// instead of the renderer's multisampling: for animated views, where 4x multisampling
+    /// on llvmpipe costs 2.6 times the whole frame (issue 12's frame rate).
     bool fast_antialiasing = false;
 
     /// Appends a layer; a later layer with the same name replaces the earlier one in place.

@@ -65,6 +65,65 @@ long countNode(const DynamicalSystem& system, const CountGridOptions& o, int i, 
 
 }  // namespace
 
+namespace {
+
+/// The node of row j whose parameters are the image P p of node (i, j)'s under symmetry,
+/// or -1 (no such node, e.g. a grid not centred on delta_a = 0, or a symmetry that also
+/// flips the row's own parameter). Equal within a thousandth of the grid step.
+int mirrorColumn(const CountGridOptions& o, const CountGrid& g, const Symmetry& symmetry, int i, int j) {
+    Vector p = o.parameters;
+    p[o.parameter1] = g.parameter1_values[static_cast<std::size_t>(i)];
+    p[o.parameter2] = g.parameter2_values[static_cast<std::size_t>(j)];
+    const Vector image = symmetry.applyToParameters(p);
+    if (symmetry.parameter_signs[o.parameter2] < 0 && p[o.parameter2] != 0) return -1;  // another row
+    for (Eigen::Index k = 0; k < p.size(); ++k)
+        if (k != o.parameter1 && k != o.parameter2 && image[k] != p[k]) return -1;  // base parameters must be fixed
+    const double step = (o.parameter1_max - o.parameter1_min) / (o.steps1 - 1);
+    for (int m = 0; m < o.steps1; ++m)
+        if (std::abs(g.parameter1_values[static_cast<std::size_t>(m)] - image[o.parameter1]) < 1e-3 * step) return m;
+    return -1;
+}
+
+/// Mirror pass along row j: Newton at each node also from the images S x of the roots of
+/// its mirror node (f(S x, P p) = S f(x, p), so each image is an exact root there). A far
+/// root that the random starts found on one side of delta_a = 0 but not on the other is
+/// then counted on both (issue 12: at the ALFLEX map's right edge a few nodes counted 2
+/// where their mirror nodes counted 3). One pass suffices: node i takes the union of its
+/// roots and the images of i's mirror's, and the mirror, processed after or before, then
+/// gets the images of that union. Returns the solves spent.
+long mirrorPass(const DynamicalSystem& system, const CountGridOptions& o, int j, CountGrid& grid,
+                std::vector<std::vector<Vector>>& roots, Matrix& J) {
+    long solves = 0;
+    DiscoveryOptions mirror = nodeDiscovery(o, {});
+    mirror.random_starts = 0;
+    mirror.sampling = Sampling::Random;
+    mirror.deflation = false;
+    for (const Symmetry& symmetry : system.symmetries()) {
+        for (int i = 0; i < o.steps1; ++i) {
+            const int m = mirrorColumn(o, grid, symmetry, i, j);
+            if (m < 0) continue;
+            const auto& image_of = roots[static_cast<std::size_t>(m)];
+            auto& own = roots[static_cast<std::size_t>(i)];
+            DiscoveryOptions d = mirror;
+            d.extra_starts = own;
+            for (const Vector& x : image_of) d.extra_starts.push_back(symmetry.applyToState(x));
+            if (d.extra_starts.size() == own.size()) continue;  // nothing to add
+            const int before = grid.counts(j, i), stable_before = grid.stable_counts(j, i);
+            std::vector<Vector> found;
+            solves += countNode(system, o, d, i, j, found, grid, J);
+            if (grid.counts(j, i) < before) {  // never lose a root an earlier pass had
+                grid.counts(j, i) = before;
+                grid.stable_counts(j, i) = stable_before;
+            } else {
+                own = std::move(found);
+            }
+        }
+    }
+    return solves;
+}
+
+}  // namespace
+
 CountGrid emptyCountGrid(const CountGridOptions& o) {
     CountGrid g;
     g.parameter1 = o.parameter1;
@@ -90,7 +149,7 @@ long countEquilibriaRow(const DynamicalSystem& system, const CountGridOptions& o
         solves += countNode(system, o, i, j, previous, grid, J);
         roots[static_cast<std::size_t>(i)] = previous;
     }
-    if (!o.warm_start) return solves;
+    if (!o.warm_start) return solves + mirrorPass(system, o, j, grid, roots, J);
     // Back along the row: Newton from the right neighbour's roots (and the node's own), no
     // new random starts. A sheet that the random starts first met somewhere inside the row
     // reaches the row's first nodes too (issue 12: with roots outside the box counted, the
@@ -118,7 +177,7 @@ long countEquilibriaRow(const DynamicalSystem& system, const CountGridOptions& o
             roots[static_cast<std::size_t>(i)] = std::move(found);
         }
     }
-    return solves;
+    return solves + mirrorPass(system, o, j, grid, roots, J);
 }
 
 CountGrid countEquilibriaGrid(const DynamicalSystem& system, const CountGridOptions& o,

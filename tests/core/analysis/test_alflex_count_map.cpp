@@ -106,3 +106,50 @@ TEST(AlflexCountMap, NoZeroCountWhereAnIndependentSolveFindsAnEquilibrium) {
 
 }  // namespace
 }  // namespace spinscape::core::analysis
+
+namespace spinscape::core::analysis {
+namespace {
+
+/// The example session's map grid (resources/sessions/example.json: delta_a = -20:20 on 31
+/// columns, delta_e = -7:13 on 21 rows) with the CLI's discovery settings (map --counts).
+CountGridOptions exampleGrid(const Corner& c) {
+    CountGridOptions o = cornerGrid(c);
+    o.parameter1_min = -20 * kDeg;
+    o.parameter1_max = 20 * kDeg;
+    o.parameter2_min = -7 * kDeg;
+    o.parameter2_max = 13 * kDeg;
+    o.steps1 = 31;
+    o.steps2 = 21;
+    return o;
+}
+
+TEST(AlflexCountMap, CountsAreSymmetricUnderTheLateralMirror) {
+    // The lateral mirror (beta, p, r, delta_a -> -beta, -p, -r, -delta_a) maps every
+    // equilibrium at (delta_a, delta_e) onto one at (-delta_a, delta_e) with the same
+    // eigenvalues, so the count and the stable count of mirror nodes must agree at every
+    // node. Before the mirror pass a few right-edge nodes counted 2 where their mirror
+    // nodes counted 3 (a far root the random starts missed). Rows are independent chunks
+    // (countEquilibriaRow), so every row here is computed exactly as by the CLI.
+    const Corner c;
+    ASSERT_FALSE(c.sys->symmetries().empty());
+    const CountGridOptions o = exampleGrid(c);
+    CountGrid g = emptyCountGrid(o);
+    int checked = 0, multiple = 0;
+    for (int j = 0; j < o.steps2; ++j) {
+        countEquilibriaRow(*c.sys, o, j, g);
+        for (int i = 0; i < o.steps1; ++i) {
+            const int m = o.steps1 - 1 - i;  // delta_a -> -delta_a
+            const std::string where = "delta_a = " + std::to_string(g.parameter1_values[static_cast<std::size_t>(i)] / kDeg) +
+                                      " deg, delta_e = " + std::to_string(g.parameter2_values[static_cast<std::size_t>(j)] / kDeg) + " deg";
+            EXPECT_EQ(g.counts(j, i), g.counts(j, m)) << where;
+            EXPECT_EQ(g.stable_counts(j, i), g.stable_counts(j, m)) << where;
+            ++checked;
+            multiple += g.counts(j, i) > 1;
+        }
+    }
+    EXPECT_EQ(checked, 31 * 21);
+    EXPECT_GT(multiple, 0);  // the folds' multiple equilibria are in these rows
+}
+
+}  // namespace
+}  // namespace spinscape::core::analysis

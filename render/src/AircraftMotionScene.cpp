@@ -39,6 +39,7 @@ constexpr double kFixedAzimuthRad = 35.0 / kRadToDeg;  // behind-left of the sta
 constexpr double kFixedRaiseDeg = 6.0;                 // eye this far above the aircraft's height
 constexpr double kFixedMargin = 0.15;                  // horizon and aircraft this far inside the frame
 constexpr double kFixedMaxViewDeg = 70.0;
+constexpr double kFixedMaxOffDeg = 12.0;  // the aircraft's largest angle below or above the eye's horizontal
 
 Camera lookFrom(const Vec3& eye, const Vec3& focal, const Vec3& up) {
     Camera c;
@@ -108,22 +109,27 @@ Camera AircraftMotionView::cameraAt(double t) const {
 }
 
 Camera AircraftMotionView::fixedCamera(const Vec3& cg) const {
-    // An observer standing still near where the aircraft started: behind and to its left, a little
-    // above its height (kFixedRaiseDeg), so the horizon runs through the picture with sky
-    // above and ground below (issue 12: the old three-quarter eye, 22 deg up, showed only
-    // ground or only sky). The lens narrows as the aircraft flies away so it keeps about its
-    // size, and widens (to kFixedMaxViewDeg) as the aircraft climbs or falls far from the
-    // eye's height, so the horizon stays in the frame.
+    // An observer near where the aircraft started: behind and to its left, a little above its
+    // height (kFixedRaiseDeg), so the horizon runs through the picture with sky above and
+    // ground below (issue 12: the old three-quarter eye, 22 deg up, showed only ground or
+    // only sky). The lens narrows as the aircraft flies away so it keeps about its size, and
+    // widens (to kFixedMaxViewDeg) as the aircraft climbs or falls from the eye's height,
+    // so the horizon stays in the frame.
     const AircraftSample s0 = history_.samples().front();
     const double az = s0.attitude.psi_rad + kFixedAzimuthRad;
     const double elev = kFixedRaiseDeg / kRadToDeg;
-    // Far enough back that the run's largest climb or fall from the start stays within
-    // about 40 deg of the eye's horizontal (a spin falls hundreds of metres).
-    double drop = 0;
-    for (const AircraftSample& s : history_.samples()) drop = std::max(drop, std::abs(s.position_ned_m[2] - s0.position_ned_m[2]));
-    const double dist0 = std::max(34.0 * scale_, 1.2 * drop);
+    const double dist0 = 34.0 * scale_;
     const Vec3 look{std::cos(elev) * std::cos(az), std::cos(elev) * std::sin(az), std::sin(elev)};
-    const Vec3 eye = s0.position_ned_m - dist0 * look;
+    Vec3 eye = s0.position_ned_m - dist0 * look;
+    // The observer stays put over the ground but re-anchors its height when the aircraft
+    // falls (or climbs) more than kFixedMaxOffDeg from its horizontal: it rides down with a
+    // spin instead of standing back far enough to see all of it, where the aircraft had
+    // shrunk to a few pixels (issue 12: about 1 km back for a long spin). Within that band
+    // the eye does not move at all; beyond it the aircraft stays on the band's edge.
+    const double horizontal = std::max(std::hypot(cg[0] - eye[0], cg[1] - eye[1]), dist0 * std::cos(elev));
+    const double band = std::tan(kFixedMaxOffDeg / kRadToDeg) * horizontal;
+    const double below = cg[2] - eye[2];  // NED: > 0 when the aircraft is below the eye
+    eye[2] += below - std::clamp(below, -band, band);
 
     const Vec3 d = cg - eye;
     const double dist = std::max(norm(d), Camera::kMinDistanceM);

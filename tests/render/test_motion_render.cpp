@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <array>
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 
 #include "MotionTestSupport.h"
@@ -167,11 +169,11 @@ TEST(MotionRender, FramesUpdatedInPlaceMatchFreshlyBuiltOnes) {
 
 namespace {
 /// A spinning descent, as the F-111A's: 120 ft/s down, yawing 50 deg/s, nose 30 deg down.
-AircraftHistory spinningDescent() {
+AircraftHistory spinningDescent(double duration_s = 8.0) {
     std::ostringstream csv;
     csv << "t[s],V[ft/s],alpha[deg],beta[deg],p[deg/s],q[deg/s],r[deg/s],phi[deg],theta[deg],psi[deg],"
            "x[ft],y[ft],h[ft],delta_e[deg],delta_a[deg],delta_r[deg]\n";
-    for (int i = 0; i <= 80; ++i) {
+    for (int i = 0; i <= static_cast<int>(std::lround(10 * duration_s)); ++i) {
         const double t = 0.1 * i;
         csv << t << ",200,50,2,-20,0,-50,10,-30," << std::remainder(-50 * t, 360.0) << "," << 30 * std::sin(0.9 * t)
             << "," << 30 * std::cos(0.9 * t) << "," << 10000 - 120 * t << ",-20,5,25\n";
@@ -181,8 +183,8 @@ AircraftHistory spinningDescent() {
 }  // namespace
 
 TEST(MotionRender, FixedCameraShowsTheHorizon) {
-    // The fixed camera stands still and tracks the aircraft; in level flight and while the
-    // aircraft spins down 290 m below the eye, the picture keeps sky above and ground below.
+    // The fixed camera stands still over the ground and tracks the aircraft; in level flight
+    // and while the aircraft spins down 290 m, the picture keeps sky above and ground below.
     MotionViewOptions o;
     o.camera = CameraMode::Fixed;
     struct Case { const char* name; AircraftHistory history; std::vector<double> times; };
@@ -199,15 +201,70 @@ TEST(MotionRender, FixedCameraShowsTheHorizon) {
             const Mask m = aircraftMask(view.sceneAt(t, c), c, 320, 240);
             EXPECT_GT(m.count(), 15) << k.name << " t = " << t << ": the aircraft is in the picture";
             if (t > 0) {
-                EXPECT_NEAR(norm(c.position() - view.cameraAt(0).position()), 0.0, 1e-9);
+                // Fixed over the ground; its height re-anchors only in the descent.
+                const Vec3 moved = c.position() - view.cameraAt(0).position();
+                EXPECT_NEAR(std::hypot(moved[0], moved[1]), 0.0, 1e-9) << k.name << " t = " << t;
+                if (std::string(k.name) == "level roll") {
+                    EXPECT_NEAR(moved[2], 0.0, 1e-9);
+                }
             }
         }
     }
-    // Far below the eye the aircraft is off centre, not out of the frame.
     const AircraftMotionView view(spinningDescent(), shippedMesh("f111a"), o);
     const Camera c = view.cameraAt(8.0);
     const auto centre = aircraftMask(view.sceneAt(8.0, c), c, 320, 240).centroid();
-    EXPECT_GT(centre[1], 130) << "below the middle: the camera tilted towards the horizon";
-    EXPECT_LT(centre[1], 235);
+    // The eye has re-anchored its height: the aircraft, 290 m below the start, is near the
+    // middle of the frame (before, the eye stayed up and the aircraft sat near the bottom).
+    EXPECT_NEAR(centre[0], 160, 60);
+    EXPECT_NEAR(centre[1], 120, 50);
     writePng(renderAt(view, 8.0), fs::path(SPINSCAPE_CANDIDATE_DIR) / "motion_fixed_spin_t8_320x240.png");
+}
+
+namespace {
+/// Width and height in pixels of the mask's set pixels (0, 0 when none).
+std::array<int, 2> extent(const Mask& m) {
+    int x0 = m.width, x1 = -1, y0 = m.height, y1 = -1;
+    for (int y = 0; y < m.height; ++y)
+        for (int x = 0; x < m.width; ++x)
+            if (m.on[static_cast<std::size_t>(y) * m.width + x]) {
+                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+            }
+    return x1 < 0 ? std::array<int, 2>{0, 0} : std::array<int, 2>{x1 - x0 + 1, y1 - y0 + 1};
+}
+}  // namespace
+
+TEST(MotionRender, FixedCameraKeepsTheAircraftReadableInALongSpin) {
+    // At the end of the 290 m spinning descent and of a 1,450 m one (40 s), the fixed camera
+    // must show the aircraft at a readable size: it stood ~1 km back before (issue 12), where
+    // the F-111A was a few pixels across. Readable here: wider than a tenth of the 640 px
+    // frame, and about the same extent at the end of both descents (the camera re-anchors its
+    // height, so the length of the fall does not matter); the horizon stays in the picture.
+    MotionViewOptions o;
+    o.camera = CameraMode::Fixed;
+    o.show_trail = false;
+    o.vectors.velocity = o.vectors.omega = false;
+    std::array<int, 2> sizes{};
+    int k = 0;
+    for (double duration : {8.0, 40.0}) {
+        const AircraftMotionView view(spinningDescent(duration), shippedMesh("f111a"), o);
+        const double t = duration;
+        const Camera c = view.cameraAt(t);
+        const double fall_m = view.history().at(t).position_ned_m[2] - view.history().at(0).position_ned_m[2];
+        EXPECT_GT(fall_m, duration * 36.0) << "a descent of " << fall_m << " m";
+        const Mask m = aircraftMask(view.sceneAt(t, c, 640, 480), c, 640, 480);
+        const auto [w, h] = extent(m);
+        std::cout << "fixed camera, " << fall_m << " m descent: aircraft " << w << " x " << h << " px, "
+                  << m.count() << " px, camera " << norm(c.position() - view.history().at(t).position_ned_m)
+                  << " m away, lens " << c.view_angle_deg << " deg\n";
+        EXPECT_GT(std::max(w, h), 64) << fall_m << " m descent: the aircraft is " << w << " x " << h << " px";
+        EXPECT_GT(m.count(), 1500) << fall_m << " m descent";
+        const Image im = renderScene(view.sceneAt(t, c, 640, 480), c, 640, 480);
+        EXPECT_GT(meanOfRows(im, 0, 20).b, meanOfRows(im, 0, 20).r + 30) << fall_m << " m: sky in the top rows";
+        EXPECT_GT(meanOfRows(im, 460, 480).g, meanOfRows(im, 460, 480).b + 10) << fall_m << " m: ground at the bottom";
+        writePng(im, fs::path(SPINSCAPE_CANDIDATE_DIR) /
+                         ("motion_fixed_spin_end_" + std::to_string(static_cast<int>(duration)) + "s_640x480.png"));
+        sizes[static_cast<std::size_t>(k++)] = std::max(w, h);
+    }
+    // The attitude at the two ends differs, so the silhouettes do; their extents stay alike.
+    EXPECT_NEAR(static_cast<double>(sizes[1]) / sizes[0], 1.0, 0.4) << "the longer fall shows it as large";
 }

@@ -169,6 +169,9 @@ void plotCatastropheMap(widgets::PlotPanel& panel, const json& doc, const std::s
     panel.setAxisLabels(axisTitle(m.at("parameter1")), axisTitle(m.at("parameter2")));
     panel.setTitle(QString::fromStdString(title.empty() ? "catastrophe map: equilibria (stable) per region" : title));
     plot->legend->setVisible(true);
+    // Beside the map, not in it: inside the axis rectangle the legend covered a region's
+    // label in the GUI's window (issue 12).
+    panel.placeLegendOutside();
     plot->replot();
 }
 

@@ -118,6 +118,12 @@ TEST(CatastropheMapGui, SurfacePanelCountsEqualTheCliAndTheMapIsShown) {
     QCustomPlot* plot = map->plotPanel()->plot();
     plot->replot();
     const QRect axis = plot->axisRect()->rect();
+    // The legend sits beside the map (issue 12: inside the axis rect it covered a label).
+    const QRect legend = plot->legend->outerRect();
+    EXPECT_TRUE(plot->legend->visible());
+    EXPECT_FALSE(legend.intersects(axis)) << "legend " << legend.x() << "," << legend.y() << " " << legend.width()
+                                          << "x" << legend.height() << " inside the axis rect";
+    EXPECT_GE(plot->legend->itemCount(), 3);
     int labels = 0;
     for (int k = 0; k < plot->itemCount(); ++k) {
         auto* t = qobject_cast<QCPItemText*>(plot->item(k));
@@ -127,6 +133,7 @@ TEST(CatastropheMapGui, SurfacePanelCountsEqualTheCliAndTheMapIsShown) {
         EXPECT_TRUE(QRectF(axis).contains(r)) << t->text().toStdString() << " at " << r.x() << "," << r.y() << " "
                                               << r.width() << "x" << r.height() << " outside the axis rect "
                                               << axis.x() << "," << axis.y() << " " << axis.width() << "x" << axis.height();
+        EXPECT_FALSE(r.intersects(QRectF(legend))) << t->text().toStdString() << ": covered by the legend";
     }
     EXPECT_GE(labels, 3);
     const QImage shot = map->plotPanel()->grab().toImage();

@@ -142,6 +142,19 @@ void PlotPanel::setHighlight(std::optional<QPointF> point) {
     plot_->replot();
 }
 
+void PlotPanel::placeLegendOutside() {
+    auto* inset = plot_->axisRect()->insetLayout();
+    if (!inset->take(plot_->legend)) return;  // already outside
+    inset->simplify();
+    auto* column = new QCPLayoutGrid;
+    plot_->plotLayout()->addElement(plot_->plotLayout()->rowCount() - 1, 1, column);
+    column->addElement(0, 0, plot_->legend);
+    column->addElement(1, 0, new QCPLayoutElement(plot_));  // spacer: the legend stays at the top
+    column->setRowStretchFactor(0, 0.01);
+    column->setMargins(QMargins(0, 0, 4, 0));
+    plot_->plotLayout()->setColumnStretchFactor(1, 0.01);
+}
+
 void PlotPanel::clear() {
     // Everything a figure drew: curves, colour maps and text labels (a branch diagram's
     // LP/HB labels would otherwise stay on the next figure shown).

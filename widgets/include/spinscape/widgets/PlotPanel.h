@@ -61,6 +61,9 @@ public:
     /// A legend-only entry explaining a line style or marker (draws no data).
     void addLegendEntry(const QString& name, const QColor& color, Qt::PenStyle style,
                         Marker marker = Marker::None);
+    /// Moves the legend out of the axis rectangle into a column at its right, top-aligned,
+    /// so it can cover neither data nor labels drawn in the plot. Calling it again does nothing.
+    void placeLegendOutside();
     /// Rings the point (x, y) (display units); nullopt removes the ring.
     void setHighlight(std::optional<QPointF> point);
     void clear();

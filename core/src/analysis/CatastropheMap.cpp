@@ -67,6 +67,22 @@ long countNode(const DynamicalSystem& system, const CountGridOptions& o, int i, 
 
 namespace {
 
+/// Node (i, j) counted again from the starts of d (a later pass along the row); its count and
+/// roots are replaced only when no root an earlier pass had is lost.
+long recountNode(const DynamicalSystem& system, const CountGridOptions& o, const DiscoveryOptions& d, int i, int j,
+                 CountGrid& grid, std::vector<Vector>& roots, Matrix& J) {
+    const int before = grid.counts(j, i), stable_before = grid.stable_counts(j, i);
+    std::vector<Vector> found;
+    const long solves = countNode(system, o, d, i, j, found, grid, J);
+    if (grid.counts(j, i) < before) {
+        grid.counts(j, i) = before;
+        grid.stable_counts(j, i) = stable_before;
+    } else {
+        roots = std::move(found);
+    }
+    return solves;
+}
+
 /// The node of row j whose parameters are the image P p of node (i, j)'s under symmetry,
 /// or -1 (no such node, e.g. a grid not centred on delta_a = 0, or a symmetry that also
 /// flips the row's own parameter). Equal within a thousandth of the grid step.
@@ -108,15 +124,7 @@ long mirrorPass(const DynamicalSystem& system, const CountGridOptions& o, int j,
             d.extra_starts = own;
             for (const Vector& x : image_of) d.extra_starts.push_back(symmetry.applyToState(x));
             if (d.extra_starts.size() == own.size()) continue;  // nothing to add
-            const int before = grid.counts(j, i), stable_before = grid.stable_counts(j, i);
-            std::vector<Vector> found;
-            solves += countNode(system, o, d, i, j, found, grid, J);
-            if (grid.counts(j, i) < before) {  // never lose a root an earlier pass had
-                grid.counts(j, i) = before;
-                grid.stable_counts(j, i) = stable_before;
-            } else {
-                own = std::move(found);
-            }
+            solves += recountNode(system, o, d, i, j, grid, own, J);
         }
     }
     return solves;
@@ -167,15 +175,7 @@ long countEquilibriaRow(const DynamicalSystem& system, const CountGridOptions& o
         DiscoveryOptions d = back;
         d.extra_starts = own;
         d.extra_starts.insert(d.extra_starts.end(), right.begin(), right.end());
-        const int before = grid.counts(j, i), stable_before = grid.stable_counts(j, i);
-        std::vector<Vector> found;
-        solves += countNode(system, o, d, i, j, found, grid, J);
-        if (grid.counts(j, i) < before) {  // never lose a root the forward pass had
-            grid.counts(j, i) = before;
-            grid.stable_counts(j, i) = stable_before;
-        } else {
-            roots[static_cast<std::size_t>(i)] = std::move(found);
-        }
+        solves += recountNode(system, o, d, i, j, grid, roots[static_cast<std::size_t>(i)], J);
     }
     return solves + mirrorPass(system, o, j, grid, roots, J);
 }

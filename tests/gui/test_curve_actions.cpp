@@ -200,7 +200,9 @@ TEST(CurveActions, HopfCurveFromTheFoldCurvesBogdanovTakensPoint) {
     w.continuationPanel()->discoverBox()->setChecked(false);
     // Dense curves: ds_max 0.1 under "Advanced" (the default 2 gives the Hopf curve 4 points).
     w.continuationPanel()->advancedBox()->setChecked(true);
-    typeInto(advancedField(w, "initial step ds"), "0.05");
+    QLineEdit* ds = advancedField(w, "initial step --ds");
+    ASSERT_NE(ds, nullptr);
+    typeInto(ds, "0.05");
     typeInto(w.continuationPanel()->dsMaxEdit(), "0.1");
     const int branch = runAndWait(w);
     ASSERT_GT(branch, 0);

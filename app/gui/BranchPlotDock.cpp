@@ -57,7 +57,7 @@ BranchPlotDock::BranchPlotDock(StudyController& controller, Selection& selection
     bar->addWidget(reset);
     layout->addLayout(bar);
     layout->addWidget(panel_, 1);
-    placeLegendOutside();
+    panel_->placeLegendOutside();  // never covers a branch
     connect(reset, &QPushButton::clicked, this, [this] {
         user_moved_ = false;
         panel_->resetView();
@@ -109,20 +109,6 @@ BranchPlotDock::BranchPlotDock(StudyController& controller, Selection& selection
 
 // The legend sits in its own column right of the axis rect (not inside it), so at the
 // starting layout, where the dock is short, it never covers the branches.
-void BranchPlotDock::placeLegendOutside() {
-    QCustomPlot* plot = panel_->plot();
-    auto* inset = plot->axisRect()->insetLayout();
-    if (!inset->take(plot->legend)) return;
-    inset->simplify();
-    auto* column = new QCPLayoutGrid;
-    plot->plotLayout()->addElement(plot->plotLayout()->rowCount() - 1, 1, column);
-    column->addElement(0, 0, plot->legend);
-    column->addElement(1, 0, new QCPLayoutElement(plot));  // spacer: the legend stays at the top
-    column->setRowStretchFactor(0, 0.01);
-    column->setMargins(QMargins(0, 0, 4, 0));
-    plot->plotLayout()->setColumnStretchFactor(1, 0.01);
-}
-
 QSize BranchPlotDock::sizeHint() const { return {900, 330}; }
 
 void BranchPlotDock::showModel(const study::ModelRef& model) {

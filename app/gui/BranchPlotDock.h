@@ -56,7 +56,6 @@ private:
         char kind = 'p';  ///< p parameter, x state, y output
         int index = 0;
     };
-    void placeLegendOutside();
     void fillAxisLists();
     Axis axis(const QComboBox* box) const;
     double valueOf(const Axis& a, const core::Vector& x, const core::Vector& p) const;

@@ -9,12 +9,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "CsvTable.h"
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::countLines;
 using spinscape::testing::runProcess;
+using spinscape::testing::CsvTable;
+using spinscape::testing::readCsvTable;
+using spinscape::testing::splitCsvLine;
 
 namespace {
 
@@ -29,38 +33,6 @@ std::vector<std::string> cmd(std::vector<std::string> a) {
     return a;
 }
 
-/// CSV as header names and rows of cells.
-struct Csv {
-    std::vector<std::string> header;
-    std::vector<std::vector<std::string>> rows;
-    std::size_t column(const std::string& name) const {
-        for (std::size_t i = 0; i < header.size(); ++i)
-            if (header[i] == name) return i;
-        ADD_FAILURE() << "no column " << name;
-        return 0;
-    }
-};
-
-std::vector<std::string> splitLine(const std::string& line) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    std::string c;
-    while (std::getline(s, c, ',')) cells.push_back(c);
-    if (!line.empty() && line.back() == ',') cells.emplace_back();
-    return cells;
-}
-
-Csv readCsv(const fs::path& p) {
-    std::ifstream in(p);
-    Csv csv;
-    std::string line;
-    std::getline(in, line);
-    csv.header = splitLine(line);
-    while (std::getline(in, line))
-        if (!line.empty()) csv.rows.push_back(splitLine(line));
-    return csv;
-}
-
 nlohmann::json readJson(const fs::path& p) {
     std::ifstream in(p);
     return nlohmann::json::parse(in);
@@ -73,7 +45,7 @@ TEST(ContinuationCli, FoldLimitPointInCsvAndJson) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(countLines(r.out), 1) << r.out;
     EXPECT_NE(r.out.find("LP mu="), std::string::npos) << r.out;
-    const Csv c = readCsv(csv);
+    const CsvTable c = readCsvTable(csv);
     ASSERT_GT(c.rows.size(), 15u);  // one row per point (special points no longer repeat rows)
     const auto imu = c.column("mu[1]"), ix = c.column("x[1]"), ist = c.column("stability");
     c.column("n_unstable_real");
@@ -107,7 +79,7 @@ TEST(ContinuationCli, HopfLandedOnExactlyIsReportedAndEachPointIsOneRow) {
                                    "--special", json.string()}));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("HB mu=0"), std::string::npos) << r.out;
-    const Csv c = readCsv(csv);
+    const CsvTable c = readCsvTable(csv);
     const auto j = readJson(json);
     const auto& points = j.at("branches").at(0).at("points");
     ASSERT_EQ(c.rows.size(), points.size());
@@ -152,7 +124,7 @@ TEST(ContinuationCli, CurveFromSavedFoldFollowsTheCuspDiscriminant) {
                         curve_csv.string()}));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(countLines(r.out), 1) << r.out;
-    const Csv c = readCsv(curve_csv);
+    const CsvTable c = readCsvTable(curve_csv);
     ASSERT_GT(c.rows.size(), 10u);
     const auto ia = c.column("a[1]"), ib = c.column("b[1]");
     for (const auto& row : c.rows) {
@@ -170,7 +142,7 @@ TEST(ContinuationCli, MapWritesSurfaceAndCuspCounts) {
     const auto j = readJson(out);
     EXPECT_GT(j.at("vertices").size(), 50u);
     EXPECT_GT(j.at("triangles").size(), 50u);
-    const Csv c = readCsv(counts);
+    const CsvTable c = readCsvTable(counts);
     ASSERT_EQ(c.rows.size(), 21u * 21u);
     const auto ib = c.column("b[1]"), ia = c.column("a[1]"), in = c.column("count");
     for (const auto& row : c.rows) {

@@ -14,12 +14,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "CsvTable.h"
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::countLines;
 using spinscape::testing::runProcess;
+using spinscape::testing::CsvTable;
+using spinscape::testing::readCsvTable;
+using spinscape::testing::splitCsvLine;
 
 namespace {
 
@@ -32,37 +36,6 @@ fs::path scratch(const std::string& name) {
 std::vector<std::string> cmd(std::vector<std::string> a) {
     a.insert(a.begin(), SPINSCAPE_EXE);
     return a;
-}
-
-struct Table {
-    std::vector<std::string> header;
-    std::vector<std::vector<std::string>> rows;
-    std::size_t column(const std::string& name) const {
-        for (std::size_t i = 0; i < header.size(); ++i)
-            if (header[i] == name) return i;
-        ADD_FAILURE() << "no column " << name;
-        return 0;
-    }
-};
-
-std::vector<std::string> cells(const std::string& line) {
-    std::vector<std::string> out;
-    std::stringstream s(line);
-    std::string c;
-    while (std::getline(s, c, ',')) out.push_back(c);
-    if (!line.empty() && line.back() == ',') out.emplace_back();
-    return out;
-}
-
-Table readTable(const fs::path& p) {
-    std::ifstream in(p);
-    Table t;
-    std::string line;
-    std::getline(in, line);
-    t.header = cells(line);
-    while (std::getline(in, line))
-        if (!line.empty()) t.rows.push_back(cells(line));
-    return t;
 }
 
 // The branch and the fold curve through the BT, once for the whole suite.
@@ -92,7 +65,7 @@ TEST_F(HopfFromBtCli, HopfSideIsTheAnalyticHopfCurve) {
     EXPECT_EQ(countLines(r.out), 1) << r.out;
     EXPECT_NE(r.out.find("hopf curve in (beta1, beta2)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("Hopf side (kappa > 0) only"), std::string::npos) << r.out;
-    const Table t = readTable(csv);
+    const CsvTable t = readCsvTable(csv);
     ASSERT_GT(t.rows.size(), 10u);
     const auto i1 = t.column("beta1[1]"), i2 = t.column("beta2[1]"), ik = t.column("kappa"),
                iw = t.column("frequency[rad/s]"), ix = t.column("x[1]"), isp = t.column("special");
@@ -121,7 +94,7 @@ TEST_F(HopfFromBtCli, NeutralSaddlesOnlyWhenAsked) {
                                    "--ds-max", "0.1", "--output", csv.string()}));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("neutral saddles (kappa < 0) before it"), std::string::npos) << r.out;
-    const Table t = readTable(csv);
+    const CsvTable t = readCsvTable(csv);
     const auto i1 = t.column("beta1[1]"), i2 = t.column("beta2[1]"), ik = t.column("kappa"),
                iw = t.column("frequency[rad/s]");
     int saddles = 0, hopf = 0;

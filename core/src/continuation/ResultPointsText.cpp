@@ -29,22 +29,23 @@ void vectorText(const Vector& v, std::string& out) {
     out += ']';
 }
 
+void integerMember(const char* name, int v, std::string& out) {
+    key(name, out);
+    out += std::to_string(v);
+}
+
 void stabilityText(const Stability& s, std::string& out) {
     out += '{';
     key("label", out);
     appendJsonString(s.label, out);
     out += ',';
-    key("n_critical_complex", out);
-    out += std::to_string(s.n_critical_complex);
+    integerMember("n_critical_complex", s.n_critical_complex, out);
     out += ',';
-    key("n_critical_real", out);
-    out += std::to_string(s.n_critical_real);
+    integerMember("n_critical_real", s.n_critical_real, out);
     out += ',';
-    key("n_unstable_complex", out);
-    out += std::to_string(s.n_unstable_complex);
+    integerMember("n_unstable_complex", s.n_unstable_complex, out);
     out += ',';
-    key("n_unstable_real", out);
-    out += std::to_string(s.n_unstable_real);
+    integerMember("n_unstable_real", s.n_unstable_real, out);
     out += '}';
 }
 
@@ -57,8 +58,7 @@ void numberMember(const char* name, double v, std::string& out) {
 void pointText(const BranchPoint& p, std::string& out) {
     out += '{';
     numberMember("arclength", p.arclength, out);
-    key("continuation_variable", out);
-    out += std::to_string(p.continuation_variable);
+    integerMember("continuation_variable", p.continuation_variable, out);
     out += ',';
     if (p.eigenvalues.size() > 0) {
         key("eigenvalues", out);
@@ -73,8 +73,7 @@ void pointText(const BranchPoint& p, std::string& out) {
         }
         out += "],";
     }
-    key("newton_iterations", out);
-    out += std::to_string(p.newton_iterations);
+    integerMember("newton_iterations", p.newton_iterations, out);
     out += ',';
     numberMember("parameter", p.parameter, out);
     key("stability", out);

@@ -83,13 +83,7 @@ MapPanel::MapPanel(StudyController& controller, ContinuationPanel& continuation,
 }
 
 void MapPanel::fillLists() {
-    std::shared_ptr<const core::DynamicalSystem> system;
-    try {
-        system = controller_.study().model(continuation_.model());
-    } catch (const std::exception&) {
-        return;
-    }
-    fillSecondParameterAndLiftedState(*system, *second_, *lifted_);
+    fillSecondParameterAndLiftedState(controller_.study(), continuation_.model(), *second_, *lifted_);
 }
 
 // The CLI's map: --free P1=LO:HI from the Continuation panel, --over P2=LO:HI, --grid WxH,

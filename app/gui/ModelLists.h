@@ -10,6 +10,7 @@
 #include "cli/Arguments.h"
 #include "spinscape/core/DynamicalSystem.h"
 #include "spinscape/core/Error.h"
+#include "spinscape/core/study/Study.h"
 
 namespace spinscape::app {
 
@@ -21,6 +22,19 @@ inline void fillSecondParameterAndLiftedState(const core::DynamicalSystem& syste
     for (const auto& x : system.states()) lifted.addItem(QString::fromStdString(x.name));
     second.setCurrentIndex(std::max(0, second.findText(QStringLiteral("delta_e"))));
     lifted.setCurrentIndex(std::max(0, lifted.findText(QStringLiteral("p"))));
+}
+
+/// The same for the model a panel names, when the study can load it: one that does not (a
+/// file gone) leaves the lists as they are, and the panel's Run reports why.
+inline void fillSecondParameterAndLiftedState(core::study::Study& study, const core::study::ModelRef& model,
+                                              QComboBox& second, QComboBox& lifted) {
+    std::shared_ptr<const core::DynamicalSystem> system;
+    try {
+        system = study.model(model);
+    } catch (const std::exception&) {
+        return;
+    }
+    fillSecondParameterAndLiftedState(*system, second, lifted);
 }
 
 /// The second parameter of a sweep over the branch in `free_parameter`, and its range (display

@@ -76,13 +76,7 @@ SurfacePanel::SurfacePanel(StudyController& controller, ContinuationPanel& conti
 }
 
 void SurfacePanel::fillLists() {
-    std::shared_ptr<const core::DynamicalSystem> system;
-    try {
-        system = controller_.study().model(continuation_.model());
-    } catch (const std::exception&) {
-        return;
-    }
-    fillSecondParameterAndLiftedState(*system, *second_, *lifted_);
+    fillSecondParameterAndLiftedState(controller_.study(), continuation_.model(), *second_, *lifted_);
 }
 
 study::Computation SurfacePanel::computation() const {

@@ -7,6 +7,9 @@ include(GoogleTest)
 set(SPINSCAPE_TEST_PATHS_DIR ${CMAKE_BINARY_DIR}/generated)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/SpinscapeTestPaths.h.in
                ${SPINSCAPE_TEST_PATHS_DIR}/SpinscapeTestPaths.h @ONLY)
+# Test support headers shared by every layer's tests sit beside it.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/support/ScratchFolder.h
+               ${SPINSCAPE_TEST_PATHS_DIR}/ScratchFolder.h COPYONLY)
 
 # One GoogleTest program per layer; files are globbed so areas do not collide.
 function(spinscape_add_test_program name label)

@@ -13,6 +13,7 @@
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
 #include "spinscape/render/Png.h"
+#include "ScratchFolder.h"
 
 namespace {
 
@@ -21,7 +22,7 @@ using spinscape::testing::ProcessResult;
 using spinscape::testing::runProcess;
 
 fs::path tempFile(const std::string& name) {
-    const fs::path p = fs::temp_directory_path() / ("spinscape_closed_loop_cli_" + name);
+    const fs::path p = spinscape::testing::scratchFile("closed_loop_cli_" + name);
     fs::remove(p);
     return p;
 }

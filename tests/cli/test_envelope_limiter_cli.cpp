@@ -17,6 +17,7 @@
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace {
 
@@ -25,7 +26,7 @@ using spinscape::testing::ProcessResult;
 using spinscape::testing::runProcess;
 
 fs::path tempFile(const std::string& name) {
-    const fs::path p = fs::temp_directory_path() / ("spinscape_envelope_limiter_cli_" + name);
+    const fs::path p = spinscape::testing::scratchFile("envelope_limiter_cli_" + name);
     fs::remove(p);
     return p;
 }

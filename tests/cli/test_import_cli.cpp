@@ -10,6 +10,7 @@
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace {
 
@@ -55,7 +56,7 @@ TEST(ImportCli, TrimContinueAndSimulateBothFormats) {
         EXPECT_GT(alpha, 1.5) << model;  // about 2.1 deg at 502 ft/s, sea level
         EXPECT_LT(alpha, 2.8) << model;
 
-        const fs::path csv = fs::temp_directory_path() / "spinscape_import_cli_sim.csv";
+        const fs::path csv = spinscape::testing::scratchFile("import_cli_sim.csv");
         fs::remove(csv);
         const auto s = runProcess(spinscape({"simulate", "--model", resource(model), "--init", "trim", "--set", "V=502",
                                              "--set", "h=0", "--duration", "2", "--output", csv.string()}));
@@ -66,7 +67,7 @@ TEST(ImportCli, TrimContinueAndSimulateBothFormats) {
         EXPECT_GT(lines, 150) << model;
         fs::remove(csv);
 
-        const fs::path branch = fs::temp_directory_path() / "spinscape_import_cli_branch.csv";
+        const fs::path branch = spinscape::testing::scratchFile("import_cli_branch.csv");
         fs::remove(branch);
         const auto c = runProcess(spinscape({"continue", "--model", resource(model), "--free", "delta_e=-6:0", "--set",
                                              "V=502", "--set", "h=0", "--start", "trim", "--condition", "level",
@@ -81,7 +82,7 @@ TEST(ImportCli, TrimContinueAndSimulateBothFormats) {
 }
 
 TEST(ImportCli, BrokenFilesAreOneLineWithFileLineAndElement) {
-    const fs::path dir = fs::temp_directory_path() / "spinscape_import_cli_bad";
+    const fs::path dir = spinscape::testing::scratchFolder("import_cli_bad");
     fs::create_directories(dir);
     const fs::path bad = dir / "bad.xml";
     std::ofstream(bad) << "<?xml version=\"1.0\"?>\n<fdm_config name=\"x\">\n  <metrics>\n    <wingarea>abc</wingarea>\n"

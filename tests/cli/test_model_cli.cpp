@@ -11,6 +11,7 @@
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace {
 
@@ -30,7 +31,7 @@ std::string resource(const std::string& relative) {
 
 /// A fresh path in the temp folder (removed first), unique per test.
 fs::path tempFile(const std::string& name) {
-    const fs::path p = fs::temp_directory_path() / ("spinscape_model_cli_" + name);
+    const fs::path p = spinscape::testing::scratchFile("model_cli_" + name);
     fs::remove(p);
     return p;
 }
@@ -197,8 +198,8 @@ TEST(ModelCli, FailedCommandsLeaveNoOutputFile) {
     expectInputError({"eval", "--model", "alflex", "--set", "delta_e=abc", "--output", out.string()}, "abc");
     expectInputError({"trim", "--model", "alflex", "--set", "nope=1", "--output", out.string()}, "nope");
     EXPECT_FALSE(fs::exists(out));
-    for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
-        EXPECT_EQ(e.path().filename().string().find(".spinscape_model_cli_bad.json.tmp"), std::string::npos)
+    for (const auto& e : fs::directory_iterator(out.parent_path()))
+        EXPECT_EQ(e.path().filename().string().find(".model_cli_bad.json.tmp"), std::string::npos)
             << e.path();
 }
 

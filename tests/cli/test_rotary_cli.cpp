@@ -12,6 +12,7 @@
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace {
 
@@ -25,7 +26,7 @@ std::string synthetic() {
 }
 
 fs::path tempFile(const std::string& name) {
-    const fs::path p = fs::temp_directory_path() / ("spinscape_rotary_cli_" + name);
+    const fs::path p = spinscape::testing::scratchFile("rotary_cli_" + name);
     fs::remove(p);
     return p;
 }

@@ -9,6 +9,7 @@
 
 #include "MotionTestSupport.h"
 #include "spinscape/core/Error.h"
+#include "ScratchFolder.h"
 
 using namespace spinscape::render;
 using namespace spinscape::render::testing;
@@ -88,7 +89,7 @@ TEST(AircraftMeshes, ModelNamesFindTheirMesh) {
 }
 
 TEST(AircraftMeshes, BadHingeLineNamesFileAndLine) {
-    const auto path = std::filesystem::temp_directory_path() / "spinscape_bad_hinge.obj";
+    const auto path = spinscape::testing::scratchFile("bad_hinge.obj");
     {
         std::ofstream out(path);
         out << "v 0 0 0\nv 1 0 0\nv 0 1 0\ng wing\nf 1 2 3\n# hinge aileron delta_a 1 0 0 0 0 1 0\n";

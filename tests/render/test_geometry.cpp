@@ -8,6 +8,7 @@
 #include "RenderTestSupport.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/render/TriangleMesh.h"
+#include "ScratchFolder.h"
 
 using namespace spinscape::render;
 using spinscape::render::testing::kDeg;
@@ -106,13 +107,13 @@ TEST(TriangleMesh, FighterMeshHasTheExpectedParts) {
 }
 
 TEST(TriangleMesh, MalformedObjNamesFileAndLine) {
-    const auto path = std::filesystem::temp_directory_path() / "spinscape_bad.obj";
+    const auto path = spinscape::testing::scratchFile("bad.obj");
     std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n";
     try {
         loadObjMesh(path);
         FAIL() << "expected InputError";
     } catch (const spinscape::core::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("spinscape_bad.obj:4"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("bad.obj:4"), std::string::npos) << e.what();
     }
     std::ofstream(path) << "v 0 zero 0\n";
     EXPECT_THROW(loadObjMesh(path), spinscape::core::InputError);

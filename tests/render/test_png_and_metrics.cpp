@@ -8,6 +8,7 @@
 #include "spinscape/core/Error.h"
 #include "spinscape/render/ImageMetrics.h"
 #include "spinscape/render/Png.h"
+#include "ScratchFolder.h"
 
 using namespace spinscape::render;
 namespace fs = std::filesystem;
@@ -28,7 +29,7 @@ Image gradient(int w, int h) {
 }  // namespace
 
 TEST(Png, RoundTripKeepsPixelsAndRowOrder) {
-    const fs::path path = fs::temp_directory_path() / "spinscape_roundtrip.png";
+    const fs::path path = spinscape::testing::scratchFile("roundtrip.png");
     const Image img = gradient(37, 21);
     writePng(img, path);
     const Image back = readPng(path);
@@ -45,7 +46,7 @@ TEST(Png, UnwritablePathThrowsAndLeavesNoFile) {
 }
 
 TEST(Png, UnreadableFilesAreInputErrors) {
-    const fs::path path = fs::temp_directory_path() / "spinscape_not_a.png";
+    const fs::path path = spinscape::testing::scratchFile("not_a.png");
     std::ofstream(path) << "hello";
     EXPECT_THROW(readPng(path), spinscape::core::InputError);
     fs::remove(path);

@@ -12,6 +12,7 @@
 #include "spinscape/core/Error.h"
 #include "spinscape/core/continuation/Continuation.h"
 #include "spinscape/core/continuation/ResultIO.h"
+#include "ScratchFolder.h"
 
 namespace spinscape::core::continuation {
 namespace {
@@ -90,7 +91,7 @@ TEST(ResultIO, JsonCarriesOptionsAndSpecialPointsAndRoundTrips) {
     EXPECT_NEAR(sp.parameters[0], b.special_points[0].parameters[0], 0.0);
     EXPECT_TRUE(sp.converged);
     // Written atomically to a file and parsed back.
-    const auto path = std::filesystem::temp_directory_path() / "spinscape_result_io_test.json";
+    const auto path = spinscape::testing::scratchFile("result_io_test.json");
     writeResultsJson(path, *sys, {b}, {});
     std::ifstream file(path);
     const nlohmann::json parsed = nlohmann::json::parse(file);

@@ -9,6 +9,7 @@
 #include "spinscape/core/Error.h"
 #include "spinscape/core/Variable.h"
 #include "spinscape/core/models/ModelRegistry.h"
+#include "ScratchFolder.h"
 
 namespace spinscape::core {
 namespace {
@@ -108,7 +109,7 @@ TEST(F16CheckCases, BadFilesNameTheProblem) {
 }
 
 TEST(F16CheckCases, MalformedCsvNamesFileAndLine) {
-    const std::string dir = ::testing::TempDir() + "/f16_bad";
+    const std::string dir = spinscape::testing::scratchFolder("f16_bad").string();
     std::filesystem::create_directories(dir);
     for (const auto& e : std::filesystem::directory_iterator(testing::f16Dir()))
         if (e.path().extension() == ".csv")

@@ -7,6 +7,7 @@
 #include "F16TestSupport.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/core/Variable.h"
+#include "ScratchFolder.h"
 
 namespace spinscape::core {
 namespace {
@@ -41,7 +42,7 @@ TEST(F16Engine, ThrottleGearAndInverse) {
 }
 
 TEST(F16Engine, BadThrustTableIsRejected) {
-    const std::string dir = ::testing::TempDir() + "/f16_engine_bad";
+    const std::string dir = spinscape::testing::scratchFolder("f16_engine_bad").string();
     std::filesystem::create_directories(dir);
     for (const char* f : {"thrust_idle_lbf.csv", "thrust_mil_lbf.csv", "thrust_max_lbf.csv"})
         std::filesystem::copy_file(testing::f16Dir() + "/" + f, dir + "/" + f,

@@ -9,15 +9,13 @@
 #include <string>
 
 #include "spinscape/core/Error.h"
+#include "ScratchFolder.h"
 
 namespace spinscape::core::testing {
 
-/// A fresh folder under the test temp dir (removed first).
+/// A fresh folder of this test process (emptied first).
 inline std::filesystem::path freshDir(const std::string& name) {
-    const auto d = std::filesystem::path(::testing::TempDir()) / ("spinscape_import_" + name);
-    std::filesystem::remove_all(d);
-    std::filesystem::create_directories(d);
-    return d;
+    return spinscape::testing::scratchFolder("import_" + name);
 }
 
 inline std::filesystem::path writeFile(const std::filesystem::path& path, const std::string& text) {

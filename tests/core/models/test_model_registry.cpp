@@ -7,6 +7,7 @@
 #include "spinscape/core/Error.h"
 #include "spinscape/core/models/ModelRegistry.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace spinscape::core {
 namespace {
@@ -53,7 +54,7 @@ TEST(ModelRegistry, ErrorsNameTheModel) {
 }
 
 TEST(ModelRegistry, DispatchesUserFilesOnTheirKind) {
-    const auto dir = std::filesystem::temp_directory_path() / "spinscape_registry_test";
+    const auto dir = spinscape::testing::scratchFolder("registry_test");
     std::filesystem::create_directories(dir);
     std::filesystem::copy_file(std::filesystem::path(SPINSCAPE_RESOURCE_DIR) / "models/alflex/alflex.json",
                                dir / "my_glider.json", std::filesystem::copy_options::overwrite_existing);
@@ -71,7 +72,7 @@ TEST(ModelRegistry, DispatchesUserFilesOnTheirKind) {
 
 TEST(ModelRegistry, LinearDerivativeAircraftFile) {
     // An aircraft model file whose aerodynamics are linear derivatives (per deg in a deg file).
-    const auto dir = std::filesystem::temp_directory_path() / "spinscape_linear_test";
+    const auto dir = spinscape::testing::scratchFolder("linear_test");
     std::filesystem::create_directories(dir);
     std::ifstream in(std::filesystem::path(SPINSCAPE_RESOURCE_DIR) / "models/f111a/f111a.json");
     nlohmann::json j = nlohmann::json::parse(in);

@@ -5,6 +5,7 @@
 
 #include "spinscape/core/Error.h"
 #include "spinscape/core/session/Session.h"
+#include "ScratchFolder.h"
 
 namespace spinscape::core {
 namespace {
@@ -12,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path writeTemp(const std::string& name, const std::string& text) {
-    const fs::path dir = fs::temp_directory_path() / "spinscape-session-tests";
+    const fs::path dir = spinscape::testing::scratchFolder("session-tests");
     fs::create_directories(dir);
     const fs::path path = dir / name;
     std::ofstream(path) << text;
@@ -40,7 +41,7 @@ TEST(Session, RoundTripsThroughJsonAndFile) {
     ASSERT_EQ(s.runs.size(), 1u);
     EXPECT_EQ(s.runs[0].spec.at("model"), "alflex");
     EXPECT_EQ(s.figures[0].spec.at("run"), "roll");  // resolved though listed before the run
-    const fs::path path = fs::temp_directory_path() / "spinscape-session-roundtrip.json";
+    const fs::path path = spinscape::testing::scratchFile("session-roundtrip.json");
     saveSession(s, path);
     const Session back = loadSession(path);
     EXPECT_EQ(toJson(back), toJson(s));

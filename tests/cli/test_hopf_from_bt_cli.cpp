@@ -210,9 +210,25 @@ TEST(HopfFromBtCliAlflex, MeetsTheHopfPointOfTheBranchAndItsCurve) {
     from << roll7.string() << "#HB,delta_a=" << display(hb, "delta_a[deg]");
     r = runProcess(cmd({"curve", "--from", from.str(), "--free", "delta_e=-7:13", "--special", hhb.string()}));
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    const auto gh_bt = firstSpecial(h, "GH"), gh_hb = firstSpecial(readJson(hhb), "GH");
+    // The curve from the HB passes the BTs into neutral saddles and back to Hopf points on
+    // the mirrored side: the same BT as the fold curve's, and the GH nearest the BT curve's.
+    const auto gh_bt = firstSpecial(h, "GH");
     ASSERT_FALSE(gh_bt.is_null());
+    nlohmann::json gh_hb, bt_hb;
+    const auto curve_hb = readJson(hhb);
+    for (const auto& sp : curve_hb.at("curves").at(0).at("special_points")) {
+        const double d = std::abs(display(sp, "delta_a[deg]") - display(gh_bt, "delta_a[deg]"));
+        if (sp.at("type") == "GH" && (gh_hb.is_null() || d < std::abs(display(gh_hb, "delta_a[deg]") -
+                                                                      display(gh_bt, "delta_a[deg]"))))
+            gh_hb = sp;
+        if (sp.at("type") == "BT" && std::abs(display(sp, "delta_a[deg]") - display(bt, "delta_a[deg]")) < 1e-3)
+            bt_hb = sp;
+    }
     ASSERT_FALSE(gh_hb.is_null());
+    ASSERT_FALSE(bt_hb.is_null()) << "the Hopf curve from the HB does not reach the fold curve's BT";
+    EXPECT_TRUE(bt_hb.at("converged").get<bool>());
+    EXPECT_NEAR(display(bt_hb, "delta_a[deg]"), display(bt, "delta_a[deg]"), 1e-6);
+    EXPECT_NEAR(display(bt_hb, "delta_e[deg]"), display(bt, "delta_e[deg]"), 1e-6);
     EXPECT_NEAR(display(gh_bt, "delta_a[deg]"), display(gh_hb, "delta_a[deg]"), 1e-7);
     EXPECT_NEAR(display(gh_bt, "delta_e[deg]"), display(gh_hb, "delta_e[deg]"), 1e-7);
 }

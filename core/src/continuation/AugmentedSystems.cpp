@@ -163,7 +163,14 @@ Vector HopfEquations::initialize(const Vector& x, const Vector& p) {
     const double theta = 0.5 * std::atan2(-2.0 * a.dot(b), a.squaredNorm() - b.squaredNorm());
     Vector a_rot = a * std::cos(theta) - b * std::sin(theta);
     a_rot /= a_rot.norm();
+    // The linear closure <w, v> = 0 from the start as well: <v0, F v> = 0 is singular at a
+    // BT, where a Hopf curve from an HB then crawls at the smallest step (issue 10).
+    Fv_.noalias() = J_ * a_rot;
+    Vector w = Fv_ - Fv_.dot(a_rot) * a_rot;
+    if (!(w.norm() > 0.0)) return {};
     v0_ = a_rot;
+    w_ = w / w.norm();
+    linear_ = true;
     const double omega = eig.eigenvalues()[best].imag();
     Vector u(unknownCount());
     u.head(n_) = x;

@@ -73,6 +73,45 @@ bool nearCurve(const SurfaceCurve& c, const SpecialPoint& sp, Eigen::Index i1, E
     return false;
 }
 
+/// The curve as surface curves: a fold curve whole; a Hopf curve in its Hopf parts only
+/// (kappa = omega^2 > 0), since past a BT it goes on as neutral saddles, which are no
+/// bifurcation (Kuznetsov sec. 10.2.2). Each part keeps its BT ends and the codimension-two
+/// points on it. Parts of fewer than two points are dropped.
+std::vector<SurfaceCurve> hopfParts(const Curve& curve, SpecialPointType type) {
+    std::vector<SurfaceCurve> parts;
+    const std::size_t n = curve.points.size();
+    if (type != SpecialPointType::HB) {
+        if (n < 2) return parts;
+        SurfaceCurve& whole = parts.emplace_back(SurfaceCurve{type, SurfaceCurveSource::TwoParameter, {}, curve.special_points});
+        for (const auto& pt : curve.points) whole.points.push_back(toSurfacePoint(pt));
+        return parts;
+    }
+    std::vector<bool> bt(n, false);
+    for (const SpecialPoint& cp : curve.special_points)
+        if (cp.type == SpecialPointType::BT && cp.point_index < n) bt[cp.point_index] = true;
+    auto hopf = [&](std::size_t i) { return curve.points[i].kappa > 0.0 || bt[i]; };
+    for (std::size_t i = 0; i < n;) {
+        if (!hopf(i)) {
+            ++i;
+            continue;
+        }
+        std::size_t end = i + 1;
+        while (end < n && hopf(end) && !(bt[end - 1] && end - 1 > i)) ++end;
+        if (end - i >= 2) {
+            SurfaceCurve sc{type, SurfaceCurveSource::TwoParameter, {}, {}};
+            for (std::size_t k = i; k < end; ++k) sc.points.push_back(toSurfacePoint(curve.points[k]));
+            for (const SpecialPoint& cp : curve.special_points)
+                if (cp.point_index >= i && cp.point_index < end) {
+                    sc.special_points.push_back(cp);
+                    sc.special_points.back().point_index -= i;
+                }
+            parts.push_back(std::move(sc));
+        }
+        i = end;
+    }
+    return parts;
+}
+
 }  // namespace
 
 std::vector<SurfaceCurve> twoParameterCurves(std::shared_ptr<const DynamicalSystem> system,
@@ -98,10 +137,7 @@ std::vector<SurfaceCurve> twoParameterCurves(std::shared_ptr<const DynamicalSyst
             cp.parameter_max = {o.parameter1_max, *p2_hi};
             if (*p2_lo == *p2_hi) continue;  // one row: no second parameter range
             Curve curve = continuation::continueCurveBothDirections(cp, o.continuation);
-            if (curve.points.size() < 2) continue;
-            SurfaceCurve sc{sp.type, SurfaceCurveSource::TwoParameter, {}, curve.special_points};
-            for (const auto& pt : curve.points) sc.points.push_back(toSurfacePoint(pt));
-            curves.push_back(std::move(sc));
+            for (SurfaceCurve& sc : hopfParts(curve, sp.type)) curves.push_back(std::move(sc));
         }
     }
     return curves;

@@ -22,6 +22,7 @@
 #include <QUndoStack>
 #include <QUrl>
 
+#include "cli/ComputationOutputs.h"
 #include "cli/SessionExecutor.h"
 #include "gui/ComputationUndo.h"
 #include "gui/ExportDialog.h"
@@ -424,6 +425,15 @@ QString StudyDocument::exportStudyFolder(const QString& folder) {
         const auto& study = sessions_.study();
         for (const auto& [id, result] : study.results)
             for (const auto& [name, bytes] : result.files) core::writeFileAtomically(out / name, bytes);
+        // The panels' computations as `spinscape run` writes them (cN-...), by the same
+        // writers; one still queued or running has nothing final to write yet.
+        const auto& computations = window_.studyController().study();
+        for (int id : computations.ids()) {
+            const auto& result = computations.result(id);
+            if (result.status == core::study::ResultStatus::Queued || result.status == core::study::ResultStatus::Running)
+                continue;
+            writeComputationOutputs(*computations.find(id), result, out);
+        }
         QStringList failed;
         if (const auto& renderer = figureRenderer())
             for (const auto& figure : study.session.figures) try {

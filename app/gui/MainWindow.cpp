@@ -299,6 +299,9 @@ void MainWindow::onSelectionChanged() {
     const auto v = resolvePoint(study_->study(), selection_->current());
     if (!v) return;
     if (showing_surface_ && surface_picker_->markSelection()) return;  // marked on the shown surface
+    // Back to the aircraft with the camera it had, before the scene changes, so its framing
+    // (gui/AircraftFraming.h) sees its own camera and refits it for the new attitude.
+    if (showing_surface_) view_->setCamera(aircraft_camera_);
     showing_surface_ = false;
     if (const auto* c = study_->study().find(selection_->current().computation)) useModelMesh(c->model.name);
     setAttitude(attitudeOfState(*v->system, v->state));
@@ -326,6 +329,7 @@ void MainWindow::showSurface(int id) {
     try {
         // Straight from the result, not through its JSON (gui/SurfaceResultScene.h).
         SurfaceView surface = makeSurfaceView(*study_->study().find(id)->system, *r.surface);
+        if (!showing_surface_) aircraft_camera_ = view_->camera();
         showing_surface_ = true;
         view_->setScene(surface.scene);
         // Back far enough that the axis titles fit this view's shape (issue 12).

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "spinscape/render/AircraftScene.h"
+#include "spinscape/render/Camera.h"
 #include "spinscape/render/TriangleMesh.h"
 #include "spinscape/widgets/PlotPanel.h"
 
@@ -135,6 +136,7 @@ private:
     TrimPanel* trim_ = nullptr;
     MapPanel* map_ = nullptr;
     bool showing_surface_ = false;
+    render::Camera aircraft_camera_;  ///< the aircraft's camera, put back when the surface is left
     SurfacePicker* surface_picker_ = nullptr;  ///< picking and the marker on the shown surface
     InspectorDock* inspector_ = nullptr;
     BranchPlotDock* branches_ = nullptr;

@@ -98,3 +98,44 @@ TEST(SurfacePick, ClickOnTheSurfaceSelectsThatEquilibriumAndMarksIt) {
     const fs::path png = fs::path(SPINSCAPE_BINARY_DIR) / "workstation-surface-picked.png";
     EXPECT_TRUE(view->currentImage().save(QString::fromStdString(png.string())));
 }
+
+// Back from the surface to the aircraft: a point of a branch off the shown surface
+// puts the aircraft back with the camera it had, framed for that point's attitude - not the
+// surface's camera, which left the aircraft a speck or out of the frame.
+TEST(SurfacePick, LeavingTheSurfaceGivesTheAircraftItsCameraBack) {
+    MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    ASSERT_TRUE(setUpContinuation(w, "alflex", "delta_a", "-20", "20"));
+    // At the default delta_e = 3 deg: off the surface's rows (-7 to 1 deg), so its points
+    // leave the surface.
+    const int branch_id = runAndWait(w);
+    ASSERT_GT(branch_id, 0);
+    const spinscape::app::PointRef first{branch_id, 0, false, 20, -1}, second{branch_id, 0, false, 40, -1};
+    ASSERT_TRUE(clickPoint(w, first));
+    ASSERT_EQ(w.selection().current(), first);
+    auto* view = w.renderView();
+    const render::Camera aircraft = view->camera();
+
+    auto* panel = w.surfacePanel();
+    ASSERT_TRUE(chooseText(panel->secondParameter(), "delta_e"));
+    typeInto(panel->minEdit(), "-7");
+    typeInto(panel->maxEdit(), "1");
+    typeInto(panel->rowsEdit(), "5");
+    QTest::mouseClick(panel->runButton(), Qt::LeftButton);
+    const int id = panel->lastRunId();
+    ASSERT_TRUE(waitUntil([&] { return w.showingSurface() && w.surfacePicker()->surfaceId() == id; }, 60000));
+    ASSERT_NE(view->camera().distance_m, aircraft.distance_m) << "the surface is framed on its own";
+
+    ASSERT_TRUE(clickPoint(w, second));
+    ASSERT_EQ(w.selection().current(), second);
+
+    EXPECT_FALSE(w.showingSurface());
+    ASSERT_TRUE(clickPoint(w, first));
+    ASSERT_EQ(w.selection().current(), first);
+    const render::Camera back = view->camera();
+    EXPECT_EQ(back.focal_point, aircraft.focal_point);
+    EXPECT_EQ(back.distance_m, aircraft.distance_m);
+    EXPECT_EQ(back.azimuth_deg, aircraft.azimuth_deg);
+    EXPECT_EQ(back.elevation_deg, aircraft.elevation_deg);
+}

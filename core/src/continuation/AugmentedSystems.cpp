@@ -170,7 +170,6 @@ Vector HopfEquations::initialize(const Vector& x, const Vector& p) {
     if (!(w.norm() > 0.0)) return {};
     v0_ = a_rot;
     w_ = w / w.norm();
-    linear_ = true;
     const double omega = eig.eigenvalues()[best].imag();
     Vector u(unknownCount());
     u.head(n_) = x;
@@ -213,7 +212,7 @@ bool HopfEquations::evaluate(const Vector& u, Vector& G, Matrix& DG) {
     col_.noalias() = J_ * Fv_;
     G.segment(n, n) = col_ + kappa * v_;
     G[2 * n] = v0_.dot(v_) - 1.0;
-    G[2 * n + 1] = linear_ ? w_.dot(v_) : v0_.dot(Fv_);
+    G[2 * n + 1] = w_.dot(v_);
     directional(v_, D2_);   // (F v)_z
     directional(Fv_, D1_);  // (F u)_z at fixed u = F v
     D1_.noalias() += J_ * D2_;  // (F F v)_z = F_z (F v) + F (F_z v)
@@ -226,29 +225,17 @@ bool HopfEquations::evaluate(const Vector& u, Vector& G, Matrix& DG) {
     DG.block(n, n, n, n).diagonal().array() += kappa;
     DG.block(n, 2 * n, n, 1) = v_;
     DG.block(2 * n, n, 1, n) = v0_.transpose();
-    if (linear_) {
-        DG.block(2 * n + 1, n, 1, n) = w_.transpose();
-        return true;
-    }
-    DG.block(2 * n + 1, 0, 1, n) = v0_.transpose() * D2_.leftCols(n);
-    DG.block(2 * n + 1, n, 1, n) = v0_.transpose() * J_;
-    DG.block(2 * n + 1, 2 * n + 1, 1, nk) = v0_.transpose() * D2_.rightCols(nk);
+    DG.block(2 * n + 1, n, 1, n) = w_.transpose();
     return true;
 }
 
 void HopfEquations::accept(const Vector& u) {
-    // New reference v0 orthogonal to F v with <v0, v> = 1, so the accepted point still solves
-    // the normalisation equations exactly.
     x_ = u.head(n_);
     v_ = u.segment(n_, n_);
     parametersFor(u);
     system_.jacobianState(x_, p_, J_);
     Fv_.noalias() = J_ * v_;
-    if (linear_) return acceptLinear();
-    const double fv2 = Fv_.squaredNorm();
-    Vector candidate = fv2 > 0.0 ? Vector(v_ - (v_.dot(Fv_) / fv2) * Fv_) : v_;
-    const double s = candidate.dot(v_);
-    if (s > 1e-3 * v_.squaredNorm()) v0_ = candidate / s;
+    acceptLinear();
 }
 
 }  // namespace spinscape::core::continuation

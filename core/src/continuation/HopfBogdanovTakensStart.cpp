@@ -7,11 +7,11 @@
 // The standard closure <v0, v> = 1, <v0, F v> = 0 (Kuznetsov sec. 10.2.2) is singular at the
 // BT itself for either solution v in span{q0, q1}: for v = q1 the row v0^T F vanishes there
 // (v0 = q1 is a left null vector of F restricted to the plane), and for v = q0 (F v = 0) the
-// equations (F^2 + kappa I) v = 0 lose the trace condition. Curves from an HB step over that
-// point; a start on it cannot. The linear closure <v0, v> = 1, <w, v> = 0 with w the part of
+// equations (F^2 + kappa I) v = 0 lose the trace condition: curves from an HB crawled up to
+// it at the smallest step, and a start on it cannot work. The linear closure <v0, v> = 1, <w, v> = 0 with w the part of
 // F v orthogonal to v keeps v = q1 (F v = |q1|^-1 q0 != 0) and is regular through the BT,
 // on the Hopf side (a complex pair, never an eigenvector in the plane) and on the
-// neutral-saddle side away from the plane's real eigenvectors.
+// neutral-saddle side away from the plane's real eigenvectors; every Hopf curve uses it.
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -76,7 +76,6 @@ Vector HopfEquations::initializeAtBogdanovTakens(const Vector& x, const Vector& 
     if (!(w.norm() > 0.0)) return {};
     v0_ = v;
     w_ = w / w.norm();
-    linear_ = true;
     Vector u(unknownCount());
     u.head(n_) = x;
     u.segment(n_, n_) = v;

@@ -66,8 +66,10 @@ private:
 };
 
 /// Standard augmented Hopf system (Kuznetsov 3rd ed. sec. 10.2.2): u = (x, v, kappa, p_free..)
-/// G = (f, (F^2 + kappa I) v, <v0, v> - 1, <v0, F v>), kappa = omega^2. Regular through BT
-/// (kappa = 0), where it continues into neutral saddles (kappa < 0).
+/// G = (f, (F^2 + kappa I) v, <v0, v> - 1, <w, v>), kappa = omega^2, w the part of F v
+/// orthogonal to v at the last accepted point. This linear closure replaces Kuznetsov's
+/// <v0, F v> = 0, which is singular at a BT (kappa = 0); with it the curve passes the BT
+/// into neutral saddles (kappa < 0).
 class HopfEquations final : public CurveEquations {
 public:
     HopfEquations(const DynamicalSystem& system, std::vector<Eigen::Index> free_parameters,
@@ -77,10 +79,8 @@ public:
     Vector initialize(const Vector& x, const Vector& p);
     /// Start at a Bogdanov-Takens point (a double zero eigenvalue of F at (x, p), e.g. the BT
     /// of a fold curve): kappa = 0 and v the generalised null vector q1 (F q1 = q0, F q0 = 0,
-    /// q1 orthogonal to q0). There <v0, F v> = 0 is singular (v0^T F = 0 for v0 = q1, and
-    /// v = q0 makes (F^2 + kappa I) v = 0 degenerate), so this system then closes with the
-    /// linear <w, v> = 0, w the part of F v orthogonal to v, which is regular through BT
-    /// (HopfBogdanovTakensStart.cpp). Empty if F has no double zero eigenvalue there.
+    /// q1 orthogonal to q0), w the part of F v orthogonal to v (why this closure is regular
+    /// there: HopfBogdanovTakensStart.cpp). Empty if F has no double zero eigenvalue there.
     Vector initializeAtBogdanovTakens(const Vector& x, const Vector& p);
     Eigen::Index unknownCount() const override {
         return 2 * n_ + 1 + static_cast<Eigen::Index>(k_.size());
@@ -93,15 +93,14 @@ public:
 
 private:
     void directional(const Vector& dir, Matrix& out);
-    /// accept() of the linear closure: v0 = v / |v|^2, w = the part of F v orthogonal to v.
+    /// accept()'s new references: v0 = v / |v|^2, w = the part of F v orthogonal to v.
     void acceptLinear();
     const DynamicalSystem& system_;
     Eigen::Index n_;
     std::vector<Eigen::Index> k_;
     Vector p_, x_, v_, v0_, Fv_, xh_, col_;
     Matrix J_, Jp_, D1_, D2_, Jplus_, Jminus_;
-    Vector w_;             ///< <w, v> = 0 replaces <v0, F v> = 0 when linear_ (BT start)
-    bool linear_ = false;
+    Vector w_;  ///< the closure <w, v> = 0: the part of F v orthogonal to v, last accepted
 };
 
 }  // namespace spinscape::core::continuation

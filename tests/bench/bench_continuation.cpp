@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include "spinscape/core/DynamicalSystem.h"
 #include "spinscape/core/continuation/Continuation.h"
@@ -243,5 +244,50 @@ void BM_FoldCurve_FoldRich5(benchmark::State& state) {
         static_cast<double>(points) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_FoldCurve_FoldRich5)->Unit(benchmark::kMillisecond);
+
+/// ALFLEX Hopf curve in (delta_a, delta_e) from a Hopf point of the delta_e = 7 deg aileron
+/// branch over delta_e = -7 to 13 deg: it passes both Bogdanov-Takens points of the fold
+/// curve (neutral saddles between them). With the old closure <v0, F v> = 0 it crawled at
+/// the smallest step near the first BT for all of max_steps (issue 10).
+void BM_AlflexHopfCurveThroughBt(benchmark::State& state) {
+    std::shared_ptr<const sc::DynamicalSystem> sys;
+    try {
+        sys = sc::loadModel("alflex");
+    } catch (const std::exception& e) {
+        state.SkipWithError(e.what());
+        return;
+    }
+    cont::CurveProblem curve;
+    curve.system = sys;
+    curve.type = cont::CurveType::Hopf;
+    const Eigen::Index da = sys->requireParameterIndex("delta_a"), de = sys->requireParameterIndex("delta_e");
+    curve.free_parameters = {da, de};
+    curve.parameters = sys->defaultParameters();
+    // Near the Hopf point of `continue --free delta_a=-20:20 --set delta_e=7 --start trivial
+    // --discover` at delta_a = 2.1634 deg (display units, rounded): the curve's start corrects it.
+    curve.parameters[da] = 2.1634 / sc::kDegPerRad;
+    curve.parameters[de] = 7.0 / sc::kDegPerRad;
+    curve.start_state = Vector(sys->stateCount());
+    for (const auto& [name, value] : {std::pair{"alpha", 20.567}, {"beta", -2.3524}, {"p", 131.20}, {"q", 9.6122},
+                                      {"r", 50.141}})
+        curve.start_state[sys->requireStateIndex(name)] =
+            sys->states()[static_cast<std::size_t>(sys->requireStateIndex(name))].fromDisplay(value);
+    curve.parameter_min = {-20.0 / sc::kDegPerRad, -7.0 / sc::kDegPerRad};
+    curve.parameter_max = {20.0 / sc::kDegPerRad, 13.0 / sc::kDegPerRad};
+    auto options = benchOptions();
+    options.scaling = cont::ScalingMode::Display;
+    options.ds_max = 2.0;
+    std::size_t points = 0, bts = 0;
+    for (auto _ : state) {
+        const cont::Curve c = cont::continueCurveBothDirections(curve, options);
+        points += c.points.size();
+        bts = 0;
+        for (const auto& sp : c.special_points) bts += sp.type == cont::SpecialPointType::BT && sp.converged;
+        benchmark::DoNotOptimize(c.points.data());
+    }
+    state.counters["points_per_curve"] = static_cast<double>(points) / static_cast<double>(state.iterations());
+    state.counters["bt_located"] = static_cast<double>(bts);
+}
+BENCHMARK(BM_AlflexHopfCurveThroughBt)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <system_error>
@@ -13,10 +14,14 @@ namespace spinscape::testing {
 
 namespace detail {
 struct ProcessScratch {
+    pid_t owner = ::getpid();
     std::filesystem::path root = std::filesystem::temp_directory_path() /
-                                 ("spinscape-test-" + std::to_string(::getpid()));
+                                 ("spinscape-test-" + std::to_string(owner));
     ProcessScratch() { std::filesystem::create_directories(root); }
     ~ProcessScratch() {
+        // A forked child that exits normally must not remove its parent's files;
+        // SPINSCAPE_KEEP_TEST_FILES=1 keeps them to look at.
+        if (::getpid() != owner || std::getenv("SPINSCAPE_KEEP_TEST_FILES")) return;
         std::error_code ignored;
         std::filesystem::remove_all(root, ignored);
     }

@@ -7,7 +7,6 @@
 // matching command lines; and the first `spinscape run` over the study. Built once per
 // test program, in a folder removed at exit (SPINSCAPE_KEEP_TEST_FILES=1 keeps it).
 
-#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -27,6 +26,7 @@
 #include "spinscape/core/study/Study.h"
 #include "spinscape/core/study/StudyFile.h"
 #include "spinscape/core/study/StudyOrder.h"
+#include "ScratchFolder.h"
 
 namespace run_computations {
 
@@ -108,8 +108,7 @@ inline study::StudyFile queuedStudy(const study::Study& s, const std::vector<int
 
 // Fills `s` (in place: its destructor removes the folder, so it is never copied).
 inline void buildShared(Shared& s) {
-    s.root = fs::temp_directory_path() / ("spinscape-run-computations-" + std::to_string(getpid()));
-    fs::remove_all(s.root);
+    s.root = spinscape::testing::scratchFolder("run-computations");
     fs::create_directories(s.root / "cli");
     const study::ModelRef alflex{"alflex", ""};
     const auto sys = s.study.model(alflex);

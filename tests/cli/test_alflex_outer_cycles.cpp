@@ -12,6 +12,7 @@
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
 #include "spinscape/core/io/CsvTable.h"
+#include "ScratchFolder.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::runProcess;
@@ -19,8 +20,7 @@ using spinscape::testing::runProcess;
 namespace {
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("spinscape_outer_cycles_" + std::to_string(getpid()));
-    fs::create_directories(dir);
+    static const fs::path dir = spinscape::testing::scratchFolder("outer_cycles");
     return dir / name;
 }
 

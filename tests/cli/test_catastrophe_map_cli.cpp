@@ -10,13 +10,13 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
 #include "spinscape/core/io/CsvTable.h"
 #include "spinscape/render/ImageMetrics.h"
 #include "spinscape/render/Png.h"
+#include "ScratchFolder.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -26,9 +26,7 @@ namespace {
 
 const fs::path& sessionOutput() {
     static const fs::path dir = [] {
-        const fs::path d = fs::temp_directory_path() / ("spinscape_catmap_" + std::to_string(getpid()));
-        fs::remove_all(d);
-        fs::create_directories(d);
+        const fs::path d = spinscape::testing::scratchFolder("catmap");
         const json session = {
             {"format", "spinscape-session"}, {"version", 1}, {"title", "cusp catastrophe map"},
             {"runs", {{{"id", "map"}, {"type", "map"}, {"model", "cusp"}, {"free", "b=-1:1"}, {"over", "a=-2:1.1"},
@@ -104,9 +102,7 @@ TEST(CatastropheMapCli, FiguresAreRealImages) {
 }
 
 TEST(CatastropheMapCli, AMapWithoutCountsIsAClearError) {
-    const fs::path d = fs::temp_directory_path() / ("spinscape_catmap_bad_" + std::to_string(getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
+    const fs::path d = spinscape::testing::scratchFolder("catmap_bad");
     const json session = {
         {"format", "spinscape-session"}, {"version", 1}, {"title", "no counts"},
         {"runs", {{{"id", "map"}, {"type", "map"}, {"model", "cusp"}, {"free", "b=-1:1"}, {"over", "a=-2:1"},

@@ -12,6 +12,7 @@
 #include "CsvTable.h"
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::countLines;
@@ -23,8 +24,7 @@ using spinscape::testing::splitCsvLine;
 namespace {
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("spinscape_contcli_" + std::to_string(getpid()));
-    fs::create_directories(dir);
+    static const fs::path dir = spinscape::testing::scratchFolder("contcli");
     return dir / name;
 }
 

@@ -12,6 +12,7 @@
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::countLines;
@@ -20,9 +21,7 @@ using spinscape::testing::runProcess;
 namespace {
 
 fs::path cyclesScratch(const std::string& name) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("spinscape_cycles_" + std::to_string(getpid()));
-    fs::create_directories(dir);
+    static const fs::path dir = spinscape::testing::scratchFolder("cycles_cli");
     return dir / name;
 }
 

@@ -4,7 +4,6 @@
 // descriptions, the model's parameter range as the default --free range, --ds-max.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,6 +12,7 @@
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace {
 
@@ -27,10 +27,7 @@ ProcessResult spinscape(std::vector<std::string> args) {
 }
 
 fs::path freshFolder(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("spinscape_hardening_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return spinscape::testing::scratchFolder("hardening_" + name);
 }
 
 nlohmann::json readJson(const fs::path& p) {

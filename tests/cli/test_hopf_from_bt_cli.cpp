@@ -17,6 +17,7 @@
 #include "CsvTable.h"
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::countLines;
@@ -28,8 +29,7 @@ using spinscape::testing::splitCsvLine;
 namespace {
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("spinscape_hopfbt_" + std::to_string(getpid()));
-    fs::create_directories(dir);
+    static const fs::path dir = spinscape::testing::scratchFolder("hopfbt");
     return dir / name;
 }
 

@@ -12,11 +12,11 @@
 #include <iterator>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::ProcessOptions;
@@ -47,9 +47,7 @@ protected:
     static fs::path prefix_;  // where the tree lives after the move
 
     static void SetUpTestSuite() {
-        root_ = fs::temp_directory_path() / ("spinscape_install_" + std::to_string(getpid()));
-        fs::remove_all(root_);
-        fs::create_directories(root_);
+        root_ = spinscape::testing::scratchFolder("install");
         const fs::path first = root_ / "first-prefix";
         const auto r = runProcess({SPINSCAPE_CMAKE_COMMAND, "--install", SPINSCAPE_BINARY_DIR,
                                    "--prefix", first.string()});
@@ -143,8 +141,7 @@ TEST_F(InstalledTree, ProgramsCarryNoSourceTreePath) {
 }
 
 TEST(DebianPackage, BuildsWithDependenciesAndRunsExtracted) {
-    const fs::path dir = fs::temp_directory_path() / ("spinscape_deb_" + std::to_string(getpid()));
-    fs::remove_all(dir);
+    const fs::path dir = spinscape::testing::scratchFile("deb");  // CPack creates it
     ProcessOptions slow = noResourceEnvironment(600);
     const auto pack = runProcess({SPINSCAPE_CPACK_COMMAND, "--config",
                                   std::string(SPINSCAPE_BINARY_DIR) + "/CPackConfig.cmake",

@@ -18,6 +18,7 @@
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::countLines;
@@ -26,8 +27,7 @@ using spinscape::testing::runProcess;
 namespace {
 
 fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("spinscape_mpi_" + std::to_string(getpid()));
-    fs::create_directories(d);
+    static const fs::path d = spinscape::testing::scratchFolder("mpi");
     return d / name;
 }
 

@@ -15,6 +15,7 @@
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -24,10 +25,7 @@ using spinscape::testing::runProcess;
 namespace {
 
 fs::path scratchDir(const std::string& name) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("spinscape_pipeline_" + std::to_string(getpid())) / name;
-    fs::create_directories(dir);
-    return dir;
+    return spinscape::testing::scratchFolder("pipeline_" + name);
 }
 
 std::vector<std::string> cmd(std::vector<std::string> a) {

@@ -18,6 +18,7 @@
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace {
 
@@ -146,7 +147,7 @@ std::vector<Case> optionCases() {
 }
 
 fs::path probeDir() {
-    static const fs::path d = fs::temp_directory_path() / ("spinscape_probe_" + std::to_string(::getpid()));
+    static const fs::path d = spinscape::testing::scratchFolder("probe");
     return d;
 }
 

@@ -11,6 +11,7 @@
 #include "spinscape/render/ImageMetrics.h"
 #include "spinscape/render/Png.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::countLines;
@@ -19,8 +20,7 @@ using spinscape::testing::runProcess;
 namespace {
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("spinscape_cli_" + std::to_string(getpid()));
-    fs::create_directories(dir);
+    static const fs::path dir = spinscape::testing::scratchFolder("render_cli");
     return dir / name;
 }
 

@@ -8,13 +8,13 @@
 #include <map>
 #include <set>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "ProcessRunner.h"
 #include "spinscape/core/io/CsvTable.h"
 #include "spinscape/render/ImageMetrics.h"
 #include "spinscape/render/Png.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::runProcess;
@@ -23,8 +23,7 @@ namespace {
 
 const fs::path& exampleOutput() {
     static const fs::path dir = [] {
-        const fs::path d = fs::temp_directory_path() / ("spinscape_example_" + std::to_string(getpid()));
-        fs::remove_all(d);
+        const fs::path d = spinscape::testing::scratchFile("example");  // `run` creates it
         spinscape::testing::ProcessOptions o;
         o.timeout_s = 600;  // a sanitizer build is slow
         const auto r = runProcess({SPINSCAPE_EXE, "run", "--example", "--output-dir", d.string()}, o);

@@ -9,11 +9,11 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::ProcessOptions;
@@ -139,8 +139,7 @@ TEST(Startup, UnknownCommandIsOneLineAndExit2) {
 
 // A lone bin/spinscape (no studio, no resources beside it) says what is missing, in one line.
 TEST(Startup, LoneNumericProgramNamesWhatIsMissing) {
-    const fs::path dir = fs::temp_directory_path() / ("spinscape_lone_" + std::to_string(getpid()));
-    fs::remove_all(dir);
+    const fs::path dir = spinscape::testing::scratchFolder("lone");
     fs::create_directories(dir / "bin");
     const fs::path exe = dir / "bin" / "spinscape";
     fs::copy_file(SPINSCAPE_EXE, exe);

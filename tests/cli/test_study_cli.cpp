@@ -7,10 +7,10 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace fs = std::filesystem;
 using spinscape::testing::runProcess;
@@ -23,8 +23,7 @@ std::string readAll(const fs::path& p) {
 }
 
 fs::path setUpStudy(const std::string& name) {
-    const fs::path root = fs::temp_directory_path() / ("spinscape-study-cli-" + std::to_string(getpid())) / name;
-    fs::remove_all(root);
+    const fs::path root = spinscape::testing::scratchFolder("study-cli-" + name);
     fs::create_directories(root / "scenarios");
     fs::create_directories(root / "studies");
     fs::copy_file(fs::path(SPINSCAPE_RESOURCE_DIR) / "scenarios" / "alflex_roll_jump.json",

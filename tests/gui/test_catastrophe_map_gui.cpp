@@ -14,10 +14,10 @@
 #include <filesystem>
 #include <fstream>
 #include <qcustomplot.h>
-#include <unistd.h>
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 #include "WorkstationDriver.h"
 #include "gui/CatastropheMapWindow.h"
 #include "gui/SurfacePanel.h"
@@ -36,8 +36,7 @@ constexpr int kGridW = 13, kGridH = 9;
 
 /// The same grid through the CLI: counts[j][i] at the node (i, j), -1 where absent.
 std::vector<std::vector<int>> cliCounts(bool stable) {
-    const fs::path d = fs::temp_directory_path() / ("spinscape_catmap_gui_" + std::to_string(getpid()));
-    fs::create_directories(d);
+    const fs::path d = spinscape::testing::scratchFolder("catmap_gui");
     spinscape::testing::ProcessOptions o;
     o.timeout_s = 300;
     const auto r = runProcess({SPINSCAPE_EXE, "map", "--model", "alflex", "--free", "delta_a=-20:20", "--over",

@@ -11,10 +11,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 #include "WorkstationDriver.h"
 
 namespace {
@@ -25,7 +25,7 @@ using spinscape::app::MainWindow;
 using namespace spinscape::testing;
 
 nlohmann::json cliBranch(const std::string& delta_a) {
-    const fs::path out = fs::temp_directory_path() / ("gui_cli_branch_" + std::to_string(getpid()) + ".json");
+    const fs::path out = spinscape::testing::scratchFile("gui_cli_branch.json");
     const auto r = runProcess({SPINSCAPE_EXE, "continue", "--model", "f111a", "--free", "delta_e", "--start", "trim",
                                "--both", "--ds-max", "0.5", "--set", "delta_a=" + delta_a, "--special", out.string()});
     EXPECT_EQ(r.exit_code, 0) << r.err;

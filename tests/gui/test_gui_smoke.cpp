@@ -8,6 +8,7 @@
 #include "spinscape/render/ImageMetrics.h"
 #include "spinscape/render/Png.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 namespace fs = std::filesystem;
 
@@ -30,8 +31,7 @@ bool onPath(const std::string& program) {
 TEST(GuiSmoke, MainWindowUnderXvfbIsNotBlank) {
     // Not a skip: the install script provides xvfb, so its absence is a broken setup.
     ASSERT_TRUE(onPath("xvfb-run")) << "xvfb-run not found: install the 'xvfb' and 'xauth' packages";
-    const fs::path shot = fs::temp_directory_path() / ("spinscape_gui_" + std::to_string(getpid()) + ".png");
-    fs::remove(shot);
+    const fs::path shot = spinscape::testing::scratchFile("gui_smoke.png");
     spinscape::testing::ProcessOptions options;
     options.unset_env = {"QT_QPA_PLATFORM", "WAYLAND_DISPLAY"};  // let the app use Xvfb's X server
     options.timeout_s = 150;

@@ -15,10 +15,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 #include "WorkstationDriver.h"
 #include "gui/MapPanel.h"
 
@@ -36,9 +36,8 @@ struct Node {
 
 // The CLI's counts CSV (b, a, count, stable_count; rows of a, b fastest).
 std::vector<Node> cliCounts() {
-    const std::string tag = std::to_string(getpid());
-    const fs::path surface = fs::temp_directory_path() / ("map_cli_" + tag + ".json");
-    const fs::path counts = fs::temp_directory_path() / ("map_cli_" + tag + ".csv");
+    const fs::path surface = spinscape::testing::scratchFile("map_cli.json");
+    const fs::path counts = spinscape::testing::scratchFile("map_cli.csv");
     const auto r = runProcess({SPINSCAPE_EXE, "map", "--model", "cusp", "--free", "b=-1:1", "--over", "a=-2:1",
                                "--steps", "11", "--lift", "x", "--grid", "21x15", "--starts", "16", "--threads", "1",
                                "--output", surface.string(), "--counts", counts.string()});

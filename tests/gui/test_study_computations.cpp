@@ -22,6 +22,7 @@
 #include <qcustomplot.h>
 
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 #include "WorkstationDriver.h"
 #include "gui/BranchPlotDock.h"
 #include "gui/ComputationUndo.h"
@@ -129,8 +130,7 @@ protected:
 };
 
 TEST_F(StudyComputationsGui, BranchAndCycleFamilyReopenAsTheyWereWithoutComputing) {
-    const fs::path dir = fs::temp_directory_path() / ("spinscape-study-computations-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
+    const fs::path dir = spinscape::testing::scratchFolder("study-computations");
     fs::create_directories(dir / "elsewhere");
     const fs::path file = dir / "elsewhere" / "panels.json";
     std::map<int, std::string> saved;
@@ -247,8 +247,7 @@ TEST_F(StudyComputationsGui, BranchAndCycleFamilyReopenAsTheyWereWithoutComputin
 // A study of one branch with many points (eigenvalues and tangents kept): tens of MB of
 // JSON, which takes seconds to parse and verify. The event loop must keep turning.
 TEST_F(StudyComputationsGui, OpeningALargeStudyKeepsTheEventLoopTurning) {
-    const fs::path dir = fs::temp_directory_path() / ("spinscape-study-large-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const fs::path dir = spinscape::testing::scratchFolder("study-large");
     const fs::path file = dir / "large.json";
     std::size_t points = 0;
     {

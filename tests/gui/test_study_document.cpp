@@ -21,6 +21,7 @@
 #include <regex>
 
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 #include "WorkstationDriver.h"
 #include "gui/ExportPlot.h"
 #include "gui/MainWindow.h"
@@ -44,10 +45,7 @@ std::string readAll(const fs::path& p) {
 }
 
 fs::path freshDir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("spinscape-study-gui-" + std::to_string(::getpid())) / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return spinscape::testing::scratchFolder("study-gui-" + name);
 }
 
 // A study like the example but quick: a trim, the ALFLEX roll branch at delta_e = 7 deg,

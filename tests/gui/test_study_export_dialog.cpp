@@ -20,6 +20,7 @@
 #include <regex>
 
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 #include "WorkstationDriver.h"
 #include "gui/ExportDialog.h"
 #include "gui/MainWindow.h"
@@ -44,9 +45,7 @@ unsigned be32(const std::string& s, std::size_t at) {
 
 TEST(StudyExportDialog, SizeUnitDpiAndScaleGiveTheAskedPicturesAndAreRemembered) {
     QStandardPaths::setTestModeEnabled(true);
-    const fs::path root = fs::temp_directory_path() / ("spinscape-export-dialog-" + std::to_string(::getpid()));
-    fs::remove_all(root);
-    fs::create_directories(root);
+    const fs::path root = spinscape::testing::scratchFolder("export-dialog");
     const fs::path study = root / "roll.json";
     std::ofstream(study) << R"({"format": "spinscape-session", "version": 1, "title": "export",
       "runs": [{"id": "roll", "type": "continue", "model": "alflex", "free": "delta_a=-20:20",

@@ -14,10 +14,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 #include "WorkstationDriver.h"
 #include "gui/InspectorDock.h"
 #include "gui/TrimPanel.h"
@@ -51,7 +51,7 @@ void commit(QLineEdit* edit, const QString& text) {
 
 // `spinscape trim` for the same inputs: the "result" object.
 nlohmann::json cliTrim(const std::vector<std::string>& extra) {
-    const fs::path out = fs::temp_directory_path() / ("trim_cli_" + std::to_string(getpid()) + ".json");
+    const fs::path out = spinscape::testing::scratchFile("trim_cli.json");
     std::vector<std::string> argv{SPINSCAPE_EXE, "trim", "--model", "f111a", "--formulation", "wind8",
                                   "--set", "h=20000", "--set", "V=500", "--output", out.string()};
     argv.insert(argv.end(), extra.begin(), extra.end());

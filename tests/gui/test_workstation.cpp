@@ -12,10 +12,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 #include "WorkstationDriver.h"
 #include "gui/BasinPanel.h"
 #include "gui/InspectorDock.h"
@@ -66,7 +66,7 @@ std::vector<std::complex<double>> sorted(std::vector<std::complex<double>> v) {
 
 // The CLI's special points for the same run as the GUI's.
 std::vector<cont::SpecialPoint> cliSpecialPoints() {
-    const fs::path out = fs::temp_directory_path() / ("ws_cli_" + std::to_string(getpid()) + ".json");
+    const fs::path out = spinscape::testing::scratchFile("ws_cli.json");
     const auto r = runProcess({SPINSCAPE_EXE, "continue", "--model", "alflex", "--free", "delta_a=-20:20", "--set",
                                "delta_e=7", "--start", "trivial", "--both", "--discover", "--special", out.string()});
     EXPECT_EQ(r.exit_code, 0) << r.err;

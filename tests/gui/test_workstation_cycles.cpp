@@ -12,10 +12,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "ProcessRunner.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 #include "WorkstationDriver.h"
 #include "gui/CycleDock.h"
 #include "gui/InspectorDock.h"
@@ -62,9 +62,8 @@ PointRef rollingHopfPoint(const study::Study& s, int id) {
 
 // `spinscape continue` + `spinscape cycles --from ...#HB,delta_a=2.163` with the same options.
 nlohmann::json cliFamily(int max_steps) {
-    const std::string tag = std::to_string(getpid());
-    const fs::path branch = fs::temp_directory_path() / ("wsc_branch_" + tag + ".json");
-    const fs::path cycles = fs::temp_directory_path() / ("wsc_cycles_" + tag + ".json");
+    const fs::path branch = spinscape::testing::scratchFile("wsc_branch.json");
+    const fs::path cycles = spinscape::testing::scratchFile("wsc_cycles.json");
     auto r = runProcess({SPINSCAPE_EXE, "continue", "--model", "alflex", "--free", "delta_a=-20:20", "--set",
                          "delta_e=7", "--start", "trivial", "--both", "--discover", "--special", branch.string()});
     EXPECT_EQ(r.exit_code, 0) << r.err;

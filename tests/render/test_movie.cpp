@@ -7,10 +7,10 @@
 
 #include <filesystem>
 #include <iostream>
-#include <unistd.h>
 
 #include "MotionTestSupport.h"
 #include "RenderTestSupport.h"
+#include "ScratchFolder.h"
 #include "spinscape/core/Error.h"
 #include "spinscape/render/MovieRender.h"
 #include "spinscape/render/MovieWriter.h"
@@ -22,8 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path tempMovie(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("spinscape_movie_test_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    static const fs::path dir = spinscape::testing::scratchFolder("movie_test");
     return dir / name;
 }
 

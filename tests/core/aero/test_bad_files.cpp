@@ -5,12 +5,12 @@
 
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 
 #include "spinscape/core/Error.h"
 #include "spinscape/core/aircraft/AircraftLoader.h"
 #include "SpinscapeTestPaths.h"
+#include "ScratchFolder.h"
 
 using namespace spinscape::core;
 namespace fs = std::filesystem;
@@ -21,8 +21,7 @@ namespace {
 class BadFiles : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("spinscape_aero_" + std::to_string(std::random_device{}()));
-        fs::create_directories(dir_);
+        dir_ = spinscape::testing::scratchFolder("aero_bad_files");
         for (const auto& e : fs::directory_iterator(fs::path(SPINSCAPE_RESOURCE_DIR) / "models" / "f111a"))
             fs::copy_file(e.path(), dir_ / e.path().filename());
         std::ifstream in(dir_ / "f111a.json");

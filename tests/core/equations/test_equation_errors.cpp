@@ -9,6 +9,7 @@
 
 #include "spinscape/core/Error.h"
 #include "spinscape/core/equations/EquationModel.h"
+#include "ScratchFolder.h"
 
 namespace spinscape::core {
 namespace {
@@ -28,11 +29,8 @@ json validModel() {
 class EquationErrors : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir_ = std::filesystem::temp_directory_path() /
-               ("spinscape-eq-errors-" +
-                std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        std::filesystem::create_directories(dir_);
+        dir_ = spinscape::testing::scratchFolder(std::string("eq-errors-") +
+                                                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
     }
     void TearDown() override { std::filesystem::remove_all(dir_); }
 

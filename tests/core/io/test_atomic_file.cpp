@@ -14,6 +14,7 @@
 #include "spinscape/core/Error.h"
 #include "spinscape/core/io/AtomicFile.h"
 #include "spinscape/core/io/TemporaryRegistry.h"
+#include "ScratchFolder.h"
 
 namespace spinscape::core {
 namespace {
@@ -21,10 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path freshFolder(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("spinscape_atomic_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return spinscape::testing::scratchFolder("atomic_" + name);
 }
 
 std::string contents(const fs::path& p) {

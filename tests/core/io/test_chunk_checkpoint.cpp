@@ -2,7 +2,6 @@
 // of another job or a damaged chunk file is refused with the file named, and a fresh run
 // never silently overwrites an existing checkpoint.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -11,15 +10,14 @@
 
 #include "spinscape/core/Error.h"
 #include "spinscape/core/io/ChunkCheckpoint.h"
+#include "ScratchFolder.h"
 
 using namespace spinscape::core;
 namespace fs = std::filesystem;
 
 namespace {
 fs::path freshFolder(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("spinscape_ckpt_" + std::to_string(getpid())) / name;
-    fs::remove_all(d);
-    return d;
+    return spinscape::testing::scratchFile("ckpt_" + name);  // the checkpoint creates its folder
 }
 const nlohmann::json kJob = {{"grid", "test"}, {"dt", 0.01}, {"count", 3}};
 }  // namespace

@@ -2,7 +2,6 @@
 // table paths leaving the model's folder, duplicate JSON keys, numbers cut short or in hex.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,6 +10,7 @@
 #include "spinscape/core/io/InputFile.h"
 #include "spinscape/core/io/JsonInput.h"
 #include "spinscape/core/io/NumberText.h"
+#include "ScratchFolder.h"
 
 namespace spinscape::core {
 namespace {
@@ -18,10 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path freshFolder(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("spinscape_io_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return spinscape::testing::scratchFolder("io_" + name);
 }
 
 std::string errorOf(const std::function<void()>& f) {

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +14,7 @@
 #include "spinscape/core/continuation/Continuation.h"
 #include "spinscape/core/continuation/ResultIO.h"
 #include "spinscape/core/io/ResultSelector.h"
+#include "ScratchFolder.h"
 
 namespace spinscape::core {
 namespace {
@@ -23,9 +23,7 @@ namespace fs = std::filesystem;
 namespace cont = continuation;
 
 fs::path scratch(const std::string& name, const std::string& text) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("spinscape_selector_" + std::to_string(getpid()));
-    fs::create_directories(dir);
+    static const fs::path dir = spinscape::testing::scratchFolder("selector");
     std::ofstream(dir / name) << text;
     return dir / name;
 }

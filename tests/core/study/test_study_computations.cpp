@@ -14,6 +14,7 @@
 #include "spinscape/core/study/ComputationRunner.h"
 #include "spinscape/core/study/Study.h"
 #include "spinscape/core/study/StudyFile.h"
+#include "ScratchFolder.h"
 
 namespace {
 
@@ -151,8 +152,7 @@ std::vector<ComputationKind> everyKind() {
 }
 
 fs::path tempStudy(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("spinscape-test-computations-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    static const fs::path dir = spinscape::testing::scratchFolder("study-computations");
     return dir / name;
 }
 

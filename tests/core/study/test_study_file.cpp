@@ -9,6 +9,7 @@
 
 #include "spinscape/core/Error.h"
 #include "spinscape/core/study/StudyFile.h"
+#include "ScratchFolder.h"
 
 namespace spinscape::core::study {
 namespace {
@@ -17,10 +18,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 fs::path freshDir(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("spinscape-studyfile-" + std::to_string(::getpid())) / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return spinscape::testing::scratchFolder("studyfile-" + name);
 }
 
 void write(const fs::path& p, const std::string& text) {

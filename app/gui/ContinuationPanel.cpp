@@ -65,10 +65,7 @@ ContinuationPanel::ContinuationPanel(StudyController& controller, Selection& sel
     both_->setChecked(true);
     discover_->setChecked(true);
     live_->setChecked(true);
-    fixed_->setHorizontalHeaderLabels({tr("fixed parameter"), tr("value"), tr("unit"), tr("range")});
-    fixed_->verticalHeader()->setVisible(false);
-    fixed_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    fixed_->horizontalHeader()->setStretchLastSection(true);
+    setUpValueTable(*fixed_, {tr("fixed parameter"), tr("value"), tr("unit"), tr("range")});
     auto* adv = new QFormLayout(advanced_);
     method_->addItem(QStringLiteral("pseudo-arclength"));
     method_->addItem(QStringLiteral("kubicek"));

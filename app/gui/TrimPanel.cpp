@@ -67,10 +67,7 @@ TrimPanel::TrimPanel(StudyController& controller, QWidget* parent)
     form->addRow(tr("load factor (turn)"), withUnit(load_factor_, QStringLiteral("-"), this));
     form->addRow(tr("roll rate about V (roll)"), withUnit(roll_rate_, QStringLiteral("deg/s"), this));
     form->addRow(tr("also solve for (equilibrium)"), free_);
-    values_->setHorizontalHeaderLabels({tr("value of"), tr("value"), tr("unit"), tr("kind")});
-    values_->verticalHeader()->setVisible(false);
-    values_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    values_->horizontalHeader()->setStretchLastSection(true);
+    setUpValueTable(*values_, {tr("value of"), tr("value"), tr("unit"), tr("kind")});
     error_->setWordWrap(true);
     error_->setStyleSheet(QStringLiteral("color: #b00000"));
     auto* layout = new QVBoxLayout(this);

@@ -3,12 +3,24 @@
 // value in display units (the only editable cell, checked by the panel when committed), its
 // unit, and a note (what the row is, or the variable's range).
 
+#include <QHeaderView>
 #include <QString>
+#include <QStringList>
 #include <QTableWidget>
 
 #include "spinscape/core/DynamicalSystem.h"
 
 namespace spinscape::app {
+
+/// The four columns with these titles, no row numbers, each column as wide as its text and
+/// the note taking the rest.
+inline void setUpValueTable(QTableWidget& table, const QStringList& titles) {
+    table.setColumnCount(4);
+    table.setHorizontalHeaderLabels(titles);
+    table.verticalHeader()->setVisible(false);
+    table.horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table.horizontalHeader()->setStretchLastSection(true);
+}
 
 /// Appends the row for v at value (internal units); returns its index.
 inline int addValueRow(QTableWidget& table, const core::Variable& v, double value, const QString& note) {

@@ -23,6 +23,7 @@
 
 #include "SpinscapeTestPaths.h"
 #include "ScratchFolder.h"
+#include "StudyWorkstation.h"
 #include "WorkstationDriver.h"
 #include "gui/BranchPlotDock.h"
 #include "gui/ComputationUndo.h"
@@ -44,26 +45,10 @@ namespace cont = core::continuation;
 namespace study = core::study;
 using namespace testing;
 
-struct Workstation {
-    app::MainWindow window;
-    app::SessionController sessions{window};
-    app::StudyDocument document{window, sessions};
+struct Workstation : StudyWorkstation {
     int runs_started = 0;
-    Workstation() {
-        window.resize(1400, 900);
-        window.show();
-        document.setPromptAnswer(QMessageBox::Discard);
-        document.setAutosaveInterval(3600 * 1000);
+    Workstation() : StudyWorkstation(1400, 900) {
         QObject::connect(&window.studyController(), &app::StudyController::runStarted, [this] { ++runs_started; });
-    }
-    bool openAndWait(const fs::path& p) {
-        bool restored = false;
-        auto c = QObject::connect(&sessions, &app::SessionController::viewRestored, [&] { restored = true; });
-        const bool ok = document.open(QString::fromStdString(p.string())) &&
-                        waitUntil([&] { return restored && !sessions.running(); }, 60000);
-        QObject::disconnect(c);
-        QApplication::processEvents();
-        return ok;
     }
     bool waitIdle(int id) {
         auto& c = window.studyController();

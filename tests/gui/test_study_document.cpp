@@ -22,6 +22,7 @@
 
 #include "SpinscapeTestPaths.h"
 #include "ScratchFolder.h"
+#include "StudyWorkstation.h"
 #include "WorkstationDriver.h"
 #include "gui/ExportPlot.h"
 #include "gui/MainWindow.h"
@@ -74,26 +75,7 @@ fs::path writeStudy(const fs::path& root) {
     return study;
 }
 
-struct Workstation {
-    app::MainWindow window;
-    app::SessionController sessions{window};
-    app::StudyDocument document{window, sessions};
-    Workstation() {
-        window.resize(1200, 800);
-        window.show();
-        document.setPromptAnswer(QMessageBox::Discard);  // no modal prompt in a test
-        document.setAutosaveInterval(3600 * 1000);         // autosaves only when a test asks
-    }
-    bool openAndWait(const fs::path& p, int timeout_ms = 120000) {
-        bool restored = false;
-        auto c = QObject::connect(&sessions, &app::SessionController::viewRestored, [&] { restored = true; });
-        const bool ok = document.open(QString::fromStdString(p.string())) &&
-                        waitUntil([&] { return restored && !sessions.running(); }, timeout_ms);
-        QObject::disconnect(c);
-        QApplication::processEvents();
-        return ok;
-    }
-};
+using Workstation = spinscape::testing::StudyWorkstation;
 
 class StudyDocumentTest : public ::testing::Test {
 protected:

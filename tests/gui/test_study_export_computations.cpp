@@ -3,7 +3,6 @@
 // run of the exported study.json must give the same cN- files, byte for byte.
 #include <gtest/gtest.h>
 
-#include <QMessageBox>
 #include <QStandardPaths>
 #include <filesystem>
 #include <fstream>
@@ -14,11 +13,8 @@
 #include "ProcessRunner.h"
 #include "ScratchFolder.h"
 #include "SpinscapeTestPaths.h"
-#include "WorkstationDriver.h"
-#include "gui/MainWindow.h"
-#include "gui/SessionController.h"
+#include "StudyWorkstation.h"
 #include "gui/StudyController.h"
-#include "gui/StudyDocument.h"
 
 namespace spinscape {
 namespace {
@@ -36,13 +32,9 @@ std::string readAll(const fs::path& p) {
 TEST(StudyExportComputations, FolderHoldsTheComputationsFilesAsTheRunCommandWritesThem) {
     QStandardPaths::setTestModeEnabled(true);
     const fs::path root = scratchFolder("export-computations");
-    app::MainWindow window;
-    app::SessionController sessions{window};
-    app::StudyDocument document{window, sessions};
-    window.resize(1400, 900);
-    window.show();
-    document.setPromptAnswer(QMessageBox::Discard);
-    document.setAutosaveInterval(3600 * 1000);
+    StudyWorkstation w(1400, 900);
+    auto& window = w.window;
+    auto& document = w.document;
     ASSERT_TRUE(setUpContinuation(window, "alflex", "delta_a", "-20", "20"));
     ASSERT_TRUE(setFixed(*window.continuationPanel(), "delta_e", "7"));
     const int id = runAndWait(window);

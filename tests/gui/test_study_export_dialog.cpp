@@ -21,6 +21,7 @@
 
 #include "SpinscapeTestPaths.h"
 #include "ScratchFolder.h"
+#include "StudyWorkstation.h"
 #include "WorkstationDriver.h"
 #include "gui/ExportDialog.h"
 #include "gui/MainWindow.h"
@@ -53,16 +54,10 @@ TEST(StudyExportDialog, SizeUnitDpiAndScaleGiveTheAskedPicturesAndAreRemembered)
                 "outputs": {"output": "roll-branches.csv", "special": "roll-special.json"}}],
       "figures": [{"id": "roll-p", "type": "branch-plot", "run": "roll", "x": "delta_a", "y": "p",
                    "title": "roll rate"}], "view": {"plot": "roll-p"}})";
-    app::MainWindow window;
-    app::SessionController sessions{window};
-    app::StudyDocument document{window, sessions};
-    document.setPromptAnswer(QMessageBox::Discard);
-    window.resize(1200, 800);
-    window.show();
-    bool restored = false;
-    QObject::connect(&sessions, &app::SessionController::viewRestored, [&] { restored = true; });
-    ASSERT_TRUE(document.open(QString::fromStdString(study.string())));
-    ASSERT_TRUE(waitUntil([&] { return restored && !sessions.running(); }, 120000));
+    spinscape::testing::StudyWorkstation w;
+    auto& window = w.window;
+    auto& document = w.document;
+    ASSERT_TRUE(w.openAndWait(study));
 
     const QString png_path = QString::fromStdString((root / "figure.svg").string());
     {

@@ -167,14 +167,19 @@ void BM_RollCoupling5(benchmark::State& state) {
 }
 BENCHMARK(BM_RollCoupling5)->Unit(benchmark::kMillisecond);
 
-void BM_Alflex5(benchmark::State& state) {
-    std::shared_ptr<const sc::DynamicalSystem> sys;
+/// The built-in ALFLEX model, or null with the benchmark skipped and the reason given.
+std::shared_ptr<const sc::DynamicalSystem> alflexOrSkip(benchmark::State& state) {
     try {
-        sys = sc::loadModel("alflex");
+        return sc::loadModel("alflex");
     } catch (const std::exception& e) {
         state.SkipWithError(e.what());
-        return;
+        return nullptr;
     }
+}
+
+void BM_Alflex5(benchmark::State& state) {
+    const auto sys = alflexOrSkip(state);
+    if (!sys) return;
     const Eigen::Index k = sys->requireParameterIndex("delta_a");
     Vector p = sys->defaultParameters();
     p[k] = 0.0;
@@ -250,13 +255,8 @@ BENCHMARK(BM_FoldCurve_FoldRich5)->Unit(benchmark::kMillisecond);
 /// curve (neutral saddles between them). With the old closure <v0, F v> = 0 it crawled at
 /// the smallest step near the first BT for all of max_steps (issue 10).
 void BM_AlflexHopfCurveThroughBt(benchmark::State& state) {
-    std::shared_ptr<const sc::DynamicalSystem> sys;
-    try {
-        sys = sc::loadModel("alflex");
-    } catch (const std::exception& e) {
-        state.SkipWithError(e.what());
-        return;
-    }
+    const auto sys = alflexOrSkip(state);
+    if (!sys) return;
     cont::CurveProblem curve;
     curve.system = sys;
     curve.type = cont::CurveType::Hopf;

@@ -108,18 +108,6 @@ class Writer {
     std::vector<fs::path> files_;
 };
 
-// The catastrophe map of a surface with counts, as `map --counts` builds it (MapCommand).
-an::CatastropheMap countMap(const core::DynamicalSystem& sys, an::CountGrid grid,
-                            const an::EquilibriumSurface& surface) {
-    an::CatastropheMap map;
-    map.system_name = sys.name();
-    map.grid = std::move(grid);
-    map.regions = an::labelRegions(map.grid);
-    map.curves = surface.fold_curves;
-    an::crossCheckCurves(map);
-    return map;
-}
-
 }  // namespace
 
 std::vector<fs::path> writeComputationOutputs(const study::Computation& c, const study::Result& r,
@@ -188,7 +176,7 @@ std::vector<fs::path> writeComputationOutputs(const study::Computation& c, const
             json j = an::surfaceJson(sys, *r.surface);
             j["options"] = cont::toJson(c.surface.continuation);
             if (r.counts) {
-                const an::CatastropheMap map = countMap(sys, *r.counts, *r.surface);
+                const an::CatastropheMap map = an::makeCatastropheMap(sys.name(), *r.counts, r.surface->fold_curves);
                 an::writeText(out.path("counts.csv"), an::countsCsv(sys, map.grid));
                 j["catastrophe_map"] = an::catastropheMapJson(sys, map);
             }

@@ -113,16 +113,6 @@ std::optional<an::CountGrid> countGrid(const core::DynamicalSystem& sys, const A
     return runCountGrid(sys, o, args);
 }
 
-an::CatastropheMap countMap(const core::DynamicalSystem& sys, an::CountGrid grid, const an::EquilibriumSurface& surface) {
-    an::CatastropheMap map;
-    map.system_name = sys.name();
-    map.grid = std::move(grid);
-    map.regions = an::labelRegions(map.grid);
-    map.curves = surface.fold_curves;
-    an::crossCheckCurves(map);
-    return map;
-}
-
 int run(const std::vector<std::string>& argv) {
     const RunClock clock;
     const Arguments args(argv, specs(), "map");
@@ -176,7 +166,7 @@ int run(const std::vector<std::string>& argv) {
     j["run"]["start"] = from.record;
     std::string counts_summary;
     if (grid) {
-        const an::CatastropheMap map = countMap(sys, std::move(*grid), surface);
+        const an::CatastropheMap map = an::makeCatastropheMap(sys.name(), std::move(*grid), surface.fold_curves);
         an::writeText(*args.value("counts"), an::countsCsv(sys, map.grid));
         j["catastrophe_map"] = an::catastropheMapJson(sys, map);
         std::map<int, int> per_count;

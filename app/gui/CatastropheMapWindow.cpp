@@ -15,14 +15,7 @@ namespace an = core::analysis;
 
 nlohmann::json catastropheMapDocument(const core::DynamicalSystem& system, const an::EquilibriumSurface& surface,
                                       const an::CountGrid& counts) {
-    // As MapCommand's countMap: regions of equal count, the surface's LP/HB curves, and the
-    // check that count changes cross a fold curve.
-    an::CatastropheMap map;
-    map.system_name = system.name();
-    map.grid = counts;
-    map.regions = an::labelRegions(map.grid);
-    map.curves = surface.fold_curves;
-    an::crossCheckCurves(map);
+    const an::CatastropheMap map = an::makeCatastropheMap(system.name(), counts, surface.fold_curves);
     nlohmann::json doc = an::surfaceJson(system, surface);
     doc["catastrophe_map"] = an::catastropheMapJson(system, map);
     return doc;

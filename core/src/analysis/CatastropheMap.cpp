@@ -279,4 +279,14 @@ void crossCheckCurves(CatastropheMap& map) {
     }
 }
 
+CatastropheMap makeCatastropheMap(std::string system_name, CountGrid grid, std::vector<SurfaceCurve> curves) {
+    CatastropheMap map;
+    map.system_name = std::move(system_name);
+    map.grid = std::move(grid);
+    map.regions = labelRegions(map.grid);
+    map.curves = std::move(curves);
+    crossCheckCurves(map);
+    return map;
+}
+
 }  // namespace spinscape::core::analysis

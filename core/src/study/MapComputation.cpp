@@ -54,10 +54,8 @@ void runMapComputation(const Computation& c, const RunControl& control, Result& 
         if (cancelRequested(control)) result.status = ResultStatus::Cancelled;
         map.curves = result.surface->fold_curves;
     }
-    map.regions = analysis::labelRegions(map.grid);
-    analysis::crossCheckCurves(map);
     result.progress = 1.0;
-    result.map = std::move(map);
+    result.map = analysis::makeCatastropheMap(std::move(map.system_name), std::move(map.grid), std::move(map.curves));
 }
 
 }  // namespace spinscape::core::study

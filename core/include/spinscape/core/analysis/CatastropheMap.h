@@ -79,4 +79,8 @@ std::vector<MapRegion> labelRegions(const CountGrid& grid);
 /// (segment intersection of each grid edge with each curve segment in the (p1, p2) plane).
 void crossCheckCurves(CatastropheMap& map);
 
+/// The map of a count grid and the surface's LP/HB curves, as every map is made: the regions
+/// of equal count labelled and the count changes checked against the folds (above).
+CatastropheMap makeCatastropheMap(std::string system_name, CountGrid grid, std::vector<SurfaceCurve> curves);
+
 }  // namespace spinscape::core::analysis

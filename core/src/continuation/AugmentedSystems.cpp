@@ -165,11 +165,9 @@ Vector HopfEquations::initialize(const Vector& x, const Vector& p) {
     a_rot /= a_rot.norm();
     // The linear closure <w, v> = 0 from the start as well: <v0, F v> = 0 is singular at a
     // BT, where a Hopf curve from an HB then crawls at the smallest step (issue 10).
-    Fv_.noalias() = J_ * a_rot;
-    Vector w = Fv_ - Fv_.dot(a_rot) * a_rot;
-    if (!(w.norm() > 0.0)) return {};
-    v0_ = a_rot;
-    w_ = w / w.norm();
+    v_ = a_rot;
+    Fv_.noalias() = J_ * v_;
+    if (!updateReferences()) return {};
     const double omega = eig.eigenvalues()[best].imag();
     Vector u(unknownCount());
     u.head(n_) = x;
@@ -235,7 +233,7 @@ void HopfEquations::accept(const Vector& u) {
     parametersFor(u);
     system_.jacobianState(x_, p_, J_);
     Fv_.noalias() = J_ * v_;
-    acceptLinear();
+    updateReferences();
 }
 
 }  // namespace spinscape::core::continuation

@@ -70,30 +70,28 @@ Vector HopfEquations::initializeAtBogdanovTakens(const Vector& x, const Vector& 
     const Vector sol = M.fullPivLu().solve(rhs);
     Vector v = sol.head(n_);
     if (!v.allFinite() || !(v.norm() > 0.0)) return {};
-    v /= v.norm();
-    Fv_.noalias() = J_ * v;
-    Vector w = Fv_ - Fv_.dot(v) * v;
-    if (!(w.norm() > 0.0)) return {};
-    v0_ = v;
-    w_ = w / w.norm();
+    v_ = v / v.norm();
+    Fv_.noalias() = J_ * v_;
+    if (!updateReferences()) return {};
     Vector u(unknownCount());
     u.head(n_) = x;
-    u.segment(n_, n_) = v;
+    u.segment(n_, n_) = v_;
     u[2 * n_] = 0.0;
     for (size_t i = 0; i < k_.size(); ++i) u[2 * n_ + 1 + static_cast<Eigen::Index>(i)] = p[k_[i]];
     return u;
 }
 
-void HopfEquations::acceptLinear() {
+bool HopfEquations::updateReferences() {
     // v0 = v / |v|^2 and w orthogonal to v: the accepted point solves both closures exactly,
     // and w stays in the moving plane span{v, F v}.
     const double vv = v_.squaredNorm();
-    if (!(vv > 0.0)) return;
+    if (!(vv > 0.0)) return false;
     col_ = Fv_ - (Fv_.dot(v_) / vv) * v_;
     const double size = col_.norm();
-    if (!(size > 1e-12 * Fv_.norm()) || !(size > 0.0)) return;
+    if (!(size > 1e-12 * Fv_.norm()) || !(size > 0.0)) return false;
     v0_ = v_ / vv;
     w_ = col_ / size;
+    return true;
 }
 
 }  // namespace spinscape::core::continuation

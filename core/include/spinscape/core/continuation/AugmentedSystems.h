@@ -93,8 +93,9 @@ public:
 
 private:
     void directional(const Vector& dir, Matrix& out);
-    /// accept()'s new references: v0 = v / |v|^2, w = the part of F v orthogonal to v.
-    void acceptLinear();
+    /// The closure's references from v_ and Fv_ (= F v): v0 = v / |v|^2, w = the part of F v
+    /// orthogonal to v, normalised; false (nothing changed) when F v is parallel to v.
+    bool updateReferences();
     const DynamicalSystem& system_;
     Eigen::Index n_;
     std::vector<Eigen::Index> k_;

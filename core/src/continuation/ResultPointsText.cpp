@@ -55,6 +55,17 @@ void numberMember(const char* name, double v, std::string& out) {
     out += ',';
 }
 
+/// The members both kinds of point end with (keys sorted, as the DOM writes them), and the
+/// point's closing brace.
+void stabilityAndStateText(const Stability& stability, const Vector& state, std::string& out) {
+    key("stability", out);
+    stabilityText(stability, out);
+    out += ',';
+    key("state", out);
+    vectorText(state, out);
+    out += '}';
+}
+
 void pointText(const BranchPoint& p, std::string& out) {
     out += '{';
     numberMember("arclength", p.arclength, out);
@@ -76,12 +87,7 @@ void pointText(const BranchPoint& p, std::string& out) {
     integerMember("newton_iterations", p.newton_iterations, out);
     out += ',';
     numberMember("parameter", p.parameter, out);
-    key("stability", out);
-    stabilityText(p.stability, out);
-    out += ',';
-    key("state", out);
-    vectorText(p.state, out);
-    out += '}';
+    stabilityAndStateText(p.stability, p.state, out);
 }
 
 void pointText(const CurvePoint& p, std::string& out) {
@@ -97,12 +103,7 @@ void pointText(const CurvePoint& p, std::string& out) {
     out += ',';
     appendJsonNumber(p.parameters[1], out);
     out += "],";
-    key("stability", out);
-    stabilityText(p.stability, out);
-    out += ',';
-    key("state", out);
-    vectorText(p.state, out);
-    out += '}';
+    stabilityAndStateText(p.stability, p.state, out);
 }
 
 /// An indented array at `depth` of compact point objects (depth + 1 >= expanded_levels).

@@ -23,6 +23,8 @@
 #include "gui/ContinuationPanel.h"
 #include "gui/MainWindow.h"
 #include "gui/StudyController.h"
+#include "gui/SurfacePanel.h"
+#include "gui/SurfacePicker.h"
 
 namespace spinscape::testing {
 
@@ -105,6 +107,43 @@ inline bool clickPoint(app::MainWindow& w, const app::PointRef& ref) {
     const QPointF px = dock->panel()->pixelOf(at->x(), at->y());
     QTest::mouseClick(dock->panel()->plot(), Qt::LeftButton, Qt::NoModifier, px.toPoint());
     return true;
+}
+
+/// The first converged special point of this type in a result's branches (or curves), as
+/// the plot's marker refers to it; invalid if there is none.
+inline app::PointRef findSpecial(const core::study::Study& s, int id, bool curve,
+                                 core::continuation::SpecialPointType type) {
+    const auto& r = s.result(id);
+    const std::size_t n = curve ? r.curves.size() : r.branches.size();
+    for (std::size_t b = 0; b < n; ++b) {
+        const auto& sps = curve ? r.curves[b].special_points : r.branches[b].special_points;
+        for (std::size_t k = 0; k < sps.size(); ++k)
+            if (sps[k].type == type && sps[k].converged)
+                return {id, static_cast<int>(b), curve, static_cast<int>(sps[k].bracket_indices[0]), static_cast<int>(k)};
+    }
+    return {};
+}
+
+/// The Surface panel's second parameter, its range (display units) and rows, through its widgets.
+inline bool setUpSurface(app::MainWindow& w, const QString& second, const QString& lo, const QString& hi,
+                         const QString& rows) {
+    auto* panel = w.surfacePanel();
+    if (!chooseText(panel->secondParameter(), second)) return false;
+    typeInto(panel->minEdit(), lo);
+    typeInto(panel->maxEdit(), hi);
+    typeInto(panel->rowsEdit(), rows);
+    return true;
+}
+
+/// Presses the Surface panel's Run and waits until the window shows that surface; returns
+/// its id (-1 on timeout or refusal).
+inline int runSurfaceAndWait(app::MainWindow& w, int timeout_ms = 60000) {
+    auto* panel = w.surfacePanel();
+    const int before = panel->lastRunId();
+    QTest::mouseClick(panel->runButton(), Qt::LeftButton);
+    const int id = panel->lastRunId();
+    if (id < 0 || id == before) return -1;
+    return waitUntil([&] { return w.showingSurface() && w.surfacePicker()->surfaceId() == id; }, timeout_ms) ? id : -1;
 }
 
 }  // namespace spinscape::testing

@@ -81,11 +81,8 @@ TEST(CatastropheMapGui, SurfacePanelCountsEqualTheCliAndTheMapIsShown) {
     w.resize(1400, 900);
     w.show();
     ASSERT_TRUE(setUpContinuation(w, "alflex", "delta_a", "-20", "20"));
+    ASSERT_TRUE(setUpSurface(w, "delta_e", "-7", "13", "3"));
     auto* panel = w.surfacePanel();
-    ASSERT_TRUE(chooseText(panel->secondParameter(), "delta_e"));
-    typeInto(panel->minEdit(), "-7");
-    typeInto(panel->maxEdit(), "13");
-    typeInto(panel->rowsEdit(), "3");
     typeInto(panel->gridEdit(), QString("%1x%2").arg(kGridW).arg(kGridH));
     panel->countsCheck()->setChecked(true);
     EXPECT_FALSE(panel->mapButton()->isEnabled());

@@ -35,18 +35,6 @@ using spinscape::app::PointRef;
 using namespace spinscape::testing;
 
 // The first located special point of `type` on branch/curve `index` of result id.
-PointRef findSpecial(const study::Study& s, int id, bool curve, cont::SpecialPointType type) {
-    const auto& r = s.result(id);
-    const std::size_t n = curve ? r.curves.size() : r.branches.size();
-    for (std::size_t b = 0; b < n; ++b) {
-        const auto& sps = curve ? r.curves[b].special_points : r.branches[b].special_points;
-        for (std::size_t k = 0; k < sps.size(); ++k)
-            if (sps[k].type == type && sps[k].converged)
-                return {id, static_cast<int>(b), curve, static_cast<int>(sps[k].bracket_indices[0]), static_cast<int>(k)};
-    }
-    return {};
-}
-
 bool waitIdle(MainWindow& w) {
     const bool ok = waitUntil([&] { return !w.studyController().busy(); }, 60000);
     QApplication::processEvents();

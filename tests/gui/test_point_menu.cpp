@@ -24,18 +24,6 @@ using spinscape::app::MainWindow;
 using spinscape::app::PointRef;
 using namespace spinscape::testing;
 
-// The first located HB of the run, as the plot's marker refers to it.
-PointRef firstHopf(const study::Study& s, int id) {
-    const auto& r = s.result(id);
-    for (std::size_t b = 0; b < r.branches.size(); ++b)
-        for (std::size_t k = 0; k < r.branches[b].special_points.size(); ++k) {
-            const auto& sp = r.branches[b].special_points[k];
-            if (sp.type == cont::SpecialPointType::HB && sp.converged)
-                return {id, static_cast<int>(b), false, static_cast<int>(sp.bracket_indices[0]), static_cast<int>(k)};
-        }
-    return {};
-}
-
 bool rightClickPoint(MainWindow& w, const PointRef& ref) {
     auto* dock = w.branchPlot();
     const auto at = dock->plotPosition(ref);
@@ -69,7 +57,7 @@ TEST(PointMenu, RightClickOnAHopfPointOffersItsActions) {
     ASSERT_GT(id, 0);
     auto& controller = w.studyController();
     ASSERT_TRUE(w.branchPlot()->setAxes("delta_a", "p"));
-    const PointRef hb = firstHopf(controller.study(), id);
+    const PointRef hb = findSpecial(controller.study(), id, false, cont::SpecialPointType::HB);
     ASSERT_GE(hb.special, 0);
 
     ASSERT_TRUE(rightClickPoint(w, hb));

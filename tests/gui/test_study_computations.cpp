@@ -98,17 +98,6 @@ void screenshot(app::MainWindow& w, const std::string& name) {
     w.grab().save(QString::fromStdString((fs::path(SPINSCAPE_BINARY_DIR) / ("study-computations-" + name + ".png")).string()));
 }
 
-app::PointRef firstHopf(const study::Study& s, int id) {
-    const auto& r = s.result(id);
-    for (std::size_t b = 0; b < r.branches.size(); ++b)
-        for (std::size_t k = 0; k < r.branches[b].special_points.size(); ++k) {
-            const auto& sp = r.branches[b].special_points[k];
-            if (sp.type == cont::SpecialPointType::HB && sp.converged)
-                return {id, static_cast<int>(b), false, static_cast<int>(sp.bracket_indices[0]), static_cast<int>(k)};
-        }
-    return {};
-}
-
 class StudyComputationsGui : public ::testing::Test {
 protected:
     void SetUp() override { QStandardPaths::setTestModeEnabled(true); }
@@ -131,7 +120,7 @@ TEST_F(StudyComputationsGui, BranchAndCycleFamilyReopenAsTheyWereWithoutComputin
         ASSERT_GT(branch_id, 0);
         ASSERT_TRUE(w.document.isModified()) << "adding a computation is an edit";
         ASSERT_TRUE(w.window.branchPlot()->setAxes("delta_a", "p"));
-        const app::PointRef hb = firstHopf(w.window.studyController().study(), branch_id);
+        const app::PointRef hb = findSpecial(w.window.studyController().study(), branch_id, false, cont::SpecialPointType::HB);
         ASSERT_GE(hb.special, 0);
         ASSERT_TRUE(clickPoint(w.window, hb));
         ASSERT_EQ(w.window.selection().current(), hb);

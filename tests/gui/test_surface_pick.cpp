@@ -29,16 +29,10 @@ TEST(SurfacePick, ClickOnTheSurfaceSelectsThatEquilibriumAndMarksIt) {
     w.resize(1400, 900);
     w.show();
     ASSERT_TRUE(setUpContinuation(w, "alflex", "delta_a", "-20", "20"));
-    auto* panel = w.surfacePanel();
-    ASSERT_TRUE(chooseText(panel->secondParameter(), "delta_e"));
-    typeInto(panel->minEdit(), "-7");
-    typeInto(panel->maxEdit(), "13");
-    typeInto(panel->rowsEdit(), "11");
+    ASSERT_TRUE(setUpSurface(w, "delta_e", "-7", "13", "11"));
     auto& controller = w.studyController();
-    QTest::mouseClick(panel->runButton(), Qt::LeftButton);
-    const int id = panel->lastRunId();
+    const int id = runSurfaceAndWait(w);
     ASSERT_GE(id, 0);
-    ASSERT_TRUE(waitUntil([&] { return w.showingSurface() && w.surfacePicker()->surfaceId() == id; }, 60000));
     const auto& surface = *controller.study().result(id).surface;
     auto* view = w.renderView();
     view->renderNow();
@@ -117,14 +111,8 @@ TEST(SurfacePick, LeavingTheSurfaceGivesTheAircraftItsCameraBack) {
     auto* view = w.renderView();
     const render::Camera aircraft = view->camera();
 
-    auto* panel = w.surfacePanel();
-    ASSERT_TRUE(chooseText(panel->secondParameter(), "delta_e"));
-    typeInto(panel->minEdit(), "-7");
-    typeInto(panel->maxEdit(), "1");
-    typeInto(panel->rowsEdit(), "5");
-    QTest::mouseClick(panel->runButton(), Qt::LeftButton);
-    const int id = panel->lastRunId();
-    ASSERT_TRUE(waitUntil([&] { return w.showingSurface() && w.surfacePicker()->surfaceId() == id; }, 60000));
+    ASSERT_TRUE(setUpSurface(w, "delta_e", "-7", "1", "5"));
+    ASSERT_GE(runSurfaceAndWait(w), 0);
     ASSERT_NE(view->camera().distance_m, aircraft.distance_m) << "the surface is framed on its own";
 
     ASSERT_TRUE(clickPoint(w, second));

@@ -47,16 +47,10 @@ TEST(SurfaceScene, ShownSurfaceEqualsTheJsonPathAndTheSerialBuilder) {
     w.resize(1400, 900);
     w.show();
     ASSERT_TRUE(setUpContinuation(w, "alflex", "delta_a", "-20", "20"));
-    auto* panel = w.surfacePanel();
-    ASSERT_TRUE(chooseText(panel->secondParameter(), "delta_e"));
-    typeInto(panel->minEdit(), "-7");
-    typeInto(panel->maxEdit(), "13");
-    typeInto(panel->rowsEdit(), "11");
+    ASSERT_TRUE(setUpSurface(w, "delta_e", "-7", "13", "11"));
     auto& controller = w.studyController();
-    QTest::mouseClick(panel->runButton(), Qt::LeftButton);
-    const int id = panel->lastRunId();
+    const int id = runSurfaceAndWait(w);
     ASSERT_GE(id, 0);
-    ASSERT_TRUE(waitUntil([&] { return w.showingSurface() && w.surfacePicker()->surfaceId() == id; }, 60000));
     const study::Computation& c = *controller.study().find(id);
     const an::EquilibriumSurface& shown = *controller.study().result(id).surface;
     ASSERT_EQ(shown.parameter2_values.size(), 11u);

@@ -86,11 +86,8 @@ void BM_AlflexSurface21Rows(benchmark::State& state) {
     w.resize(1400, 900);
     w.show();
     setUpContinuation(w, "alflex", "delta_a", "-20", "20");
+    setUpSurface(w, "delta_e", "-7", "13", "21");
     auto* panel = w.surfacePanel();
-    chooseText(panel->secondParameter(), "delta_e");
-    typeInto(panel->minEdit(), "-7");
-    typeInto(panel->maxEdit(), "13");
-    typeInto(panel->rowsEdit(), "21");
     auto& controller = w.studyController();
     std::size_t vertices = 0;
     double frame_ms = 0, last_frame_ms = 0;
